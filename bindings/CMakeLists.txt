@@ -1,0 +1,6 @@
+find_package(Python 3.10 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_core MODULE module.cpp)
+target_link_libraries(_core PRIVATE geoik::geoik)
+install(TARGETS _core DESTINATION geoik)

@@ -1,0 +1,202 @@
+/// geoik._core: thin pybind11 bindings of the header-only core (double precision).
+/// Shapes are checked again here as the last line of defence; python/geoik validates
+/// first and gives the user-facing messages.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include <geoik/geoik.hpp>
+
+namespace py = pybind11;
+using namespace geoik;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+template <int R, int C> using RowMat = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
+
+void require_shape(const Array& a, std::initializer_list<py::ssize_t> shape, const char* name) {
+  bool ok = a.ndim() == py::ssize_t(shape.size());
+  int i = 0;
+  for (py::ssize_t n : shape) ok = ok && (n < 0 || a.shape(i++) == n);
+  if (!ok) throw py::value_error(std::string("_core: bad shape for `") + name + "`");
+}
+
+Vec3d vec3(const Array& a, const char* name) {
+  require_shape(a, {3}, name);
+  return Vec3d(a.data());
+}
+
+Kinematics<double> kinematics(const Array& H, const Array& P, const Array& R_6T) {
+  require_shape(H, {3, 6}, "H");
+  require_shape(P, {3, 7}, "P");
+  require_shape(R_6T, {3, 3}, "R_6T");
+  Kinematics<double> kin;
+  kin.H = Eigen::Map<const RowMat<3, 6>>(H.data());
+  kin.P = Eigen::Map<const RowMat<3, 7>>(P.data());
+  kin.R_6T = Eigen::Map<const RowMat<3, 3>>(R_6T.data());
+  return kin;
+}
+
+py::tuple to_numpy(const Kinematics<double>& kin) {
+  Array H({3, 6}), P({3, 7}), R({3, 3});
+  Eigen::Map<RowMat<3, 6>>(H.mutable_data()) = kin.H;
+  Eigen::Map<RowMat<3, 7>>(P.mutable_data()) = kin.P;
+  Eigen::Map<RowMat<3, 3>>(R.mutable_data()) = kin.R_6T;
+  return py::make_tuple(H, P, R);
+}
+
+Array roots(const SolutionSet<double, 2>& s) {
+  Array theta(s.size());
+  for (int i = 0; i < s.size(); ++i) theta.mutable_data()[i] = s[i];
+  return theta;
+}
+
+/// FK of a stack of joint vectors: q (N, 6) -> R (N, 3, 3), p (N, 3).
+py::tuple fwdkin_batch(const Kinematics<double>& kin, const Array& q) {
+  require_shape(q, {-1, 6}, "q");
+  const py::ssize_t n = q.shape(0);
+  Array R({n, py::ssize_t(3), py::ssize_t(3)}), p({n, py::ssize_t(3)});
+  const double* q_in = q.data();
+  double* R_out = R.mutable_data();
+  double* p_out = p.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const Pose<double> X = fwdkin(kin, Vec6d(q_in + 6 * i));
+      Eigen::Map<RowMat<3, 3>>(R_out + 9 * i) = X.R;
+      Eigen::Map<Vec3d>(p_out + 3 * i) = X.p;
+    }
+  }
+  return py::make_tuple(R, p);
+}
+
+/// A UR-form arm ready to solve: holds its kinematics, solves stacks of poses.
+struct URSolver {
+  Kinematics<double> kin;
+
+  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); the GIL is released for the loop.
+  py::tuple ik(const Array& R, const Array& p) const {
+    require_shape(R, {-1, 3, 3}, "R");
+    require_shape(p, {-1, 3}, "p");
+    if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
+    const py::ssize_t n = R.shape(0);
+    Array Q({n, py::ssize_t(8), py::ssize_t(6)});
+    py::array_t<bool> is_ls({n, py::ssize_t(8)});
+    const double* R_in = R.data();
+    const double* p_in = p.data();
+    double* Q_out = Q.mutable_data();
+    bool* ls_out = is_ls.mutable_data();
+    {
+      py::gil_scoped_release release;
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
+        const auto sol = ur_ik(kin, R_0T, Vec3d(p_in + 3 * i));
+        for (int j = 0; j < 8; ++j) {
+          Eigen::Map<Vec6d>(Q_out + 48 * i + 6 * j) = sol[j];
+          ls_out[8 * i + j] = sol.is_ls[j];
+        }
+      }
+    }
+    return py::make_tuple(Q, is_ls);
+  }
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "geoik compiled core (use the geoik package, which validates inputs).";
+
+  m.def("sp1", [](const Array& p1, const Array& p2, const Array& k) {
+    const auto s = sp1(vec3(p1, "p1"), vec3(p2, "p2"), vec3(k, "k"));
+    return py::make_tuple(s.theta, s.is_ls);
+  }, py::arg("p1"), py::arg("p2"), py::arg("k"));
+
+  m.def("sp2", [](const Array& p1, const Array& p2, const Array& k1, const Array& k2) {
+    const auto s = sp2(vec3(p1, "p1"), vec3(p2, "p2"), vec3(k1, "k1"), vec3(k2, "k2"));
+    Array theta1(s.size()), theta2(s.size());
+    for (int i = 0; i < s.size(); ++i) {
+      theta1.mutable_data()[i] = s[i][0];
+      theta2.mutable_data()[i] = s[i][1];
+    }
+    return py::make_tuple(theta1, theta2, s.is_ls[0]);
+  }, py::arg("p1"), py::arg("p2"), py::arg("k1"), py::arg("k2"));
+
+  m.def("sp3", [](const Array& p1, const Array& p2, const Array& k, double d) {
+    const auto s = sp3(vec3(p1, "p1"), vec3(p2, "p2"), vec3(k, "k"), d);
+    return py::make_tuple(roots(s), s.is_ls[0]);
+  }, py::arg("p1"), py::arg("p2"), py::arg("k"), py::arg("d"));
+
+  m.def("sp4", [](const Array& h, const Array& p, const Array& k, double d) {
+    const auto s = sp4(vec3(h, "h"), vec3(p, "p"), vec3(k, "k"), d);
+    return py::make_tuple(roots(s), s.is_ls[0]);
+  }, py::arg("h"), py::arg("p"), py::arg("k"), py::arg("d"));
+
+  m.def("rot", [](const Array& k, double theta) {
+    Array R({3, 3});
+    Eigen::Map<RowMat<3, 3>>(R.mutable_data()) = rot(vec3(k, "k"), theta);
+    return R;
+  }, py::arg("k"), py::arg("theta"));
+
+  m.def("dh_to_kin", [](const Array& alpha, const Array& a, const Array& d, const Array& theta) {
+    for (auto* x : {&alpha, &a, &d, &theta}) require_shape(*x, {6}, "DH parameters");
+    return to_numpy(dh_to_kin(Vec6d(alpha.data()), Vec6d(a.data()), Vec6d(d.data()),
+                              Vec6d(theta.data())));
+  }, py::arg("alpha"), py::arg("a"), py::arg("d"), py::arg("theta"));
+
+  m.def("fwdkin", [](const Array& H, const Array& P, const Array& R_6T, const Array& q) {
+    return fwdkin_batch(kinematics(H, P, R_6T), q);
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
+
+  m.def("to_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
+                         double tol_length) {
+    try {
+      return to_numpy(to_ur_form(kinematics(H, P, R_6T), tol_angle, tol_length));
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol_angle"), py::arg("tol_length"));
+
+  m.def("is_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
+                         double tol_length) {
+    return is_ur_form(kinematics(H, P, R_6T), tol_angle, tol_length);
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol_angle"), py::arg("tol_length"));
+
+  m.def("axis_relations", [](const Array& H, const Array& P) {
+    // sin of the angle and distance between every pair of axes, (6, 6) each.
+    const Kinematics<double> kin = kinematics(H, P, Array(py::array_t<double>({3, 3})));
+    Array s({6, 6}), dist({6, 6});
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        s.mutable_data()[6 * i + j] = axis_angle_sin(kin, i, j);
+        dist.mutable_data()[6 * i + j] = axis_distance(kin, i, j);
+      }
+    return py::make_tuple(s, dist);
+  }, py::arg("H"), py::arg("P"));
+
+  m.def("ur_models", [] {
+    py::list names;
+    for (const auto& model : robots::ur_models) names.append(std::string(model.name));
+    return names;
+  });
+
+  m.def("ur_model", [](const std::string& name) {
+    const robots::URDH* dh = robots::find_ur(name);
+    if (!dh) throw py::value_error("unknown UR model '" + name + "'");
+    py::dict lengths;
+    for (auto [key, value] : {std::pair{"d1", dh->d1}, {"a2", dh->a2}, {"a3", dh->a3},
+                              {"d4", dh->d4}, {"d5", dh->d5}, {"d6", dh->d6}})
+      lengths[key] = value;
+    return py::make_tuple(to_numpy(robots::ur_kin<double>(*dh)), lengths);
+  }, py::arg("name"));
+
+  py::class_<URSolver>(m, "URSolver")
+      .def(py::init([](const Array& H, const Array& P, const Array& R_6T) {
+             return URSolver{kinematics(H, P, R_6T)};
+           }), py::arg("H"), py::arg("P"), py::arg("R_6T"))
+      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"))
+      .def("fk", [](const URSolver& s, const Array& q) { return fwdkin_batch(s.kin, q); },
+           py::arg("q"));
+}

@@ -1,0 +1,54 @@
+/// Relations between joint axes at q = 0: parallel pairs, intersecting pairs, common points.
+#pragma once
+
+#include "geoik/kinematics.hpp"
+
+namespace geoik {
+
+/// Origin of joint i (0-based) in the base frame at q = 0: p_01 + p_12 + ... + p_{i-1,i}.
+template <typename T> Vec3<T> joint_origin(const Kinematics<T>& kin, int i) {
+  return kin.P.leftCols(i + 1).rowwise().sum();
+}
+
+/// The closest points of two lines o + t h_a and o + p_ab + u h_b (unit, non-parallel axes):
+/// p_ab = t h_a - u h_b in the least-squares sense; residual is the distance between the
+/// lines, zero when they intersect at the point o + t h_a = o + p_ab + u h_b.
+template <typename T> struct CommonPoint {
+  T t, u, residual;
+};
+
+template <typename T>
+CommonPoint<T> common_point(const Vec3<T>& h_a, const Vec3<T>& h_b, const Vec3<T>& p_ab) {
+  const T c = h_a.dot(h_b);
+  const T u = (c * h_a.dot(p_ab) - h_b.dot(p_ab)) / (T(1) - c * c);
+  const T t = h_a.dot(p_ab) + c * u;
+  return {t, u, (t * h_a - u * h_b - p_ab).norm()};
+}
+
+/// sin of the angle between axes i and j (0-based); 0 for parallel or antiparallel axes.
+template <typename T> T axis_angle_sin(const Kinematics<T>& kin, int i, int j) {
+  return kin.H.col(i).cross(kin.H.col(j)).norm();
+}
+
+/// Distance between the lines of axes i and j (0-based) at q = 0 (metres).
+template <typename T> T axis_distance(const Kinematics<T>& kin, int i, int j) {
+  const Vec3<T> h_i = kin.H.col(i), h_j = kin.H.col(j);
+  const Vec3<T> o_ij = joint_origin(kin, j) - joint_origin(kin, i);
+  const Vec3<T> n = h_i.cross(h_j);
+  const T s = n.norm();
+  if (s <= tol<T>()) return h_i.cross(o_ij).norm();  // parallel: distance from one line
+  return std::abs(o_ij.dot(n)) / s;
+}
+
+/// Axes i and j parallel (or antiparallel) within tol_angle (rad).
+template <typename T> bool axes_parallel(const Kinematics<T>& kin, int i, int j, T tol_angle) {
+  return axis_angle_sin(kin, i, j) <= tol_angle;
+}
+
+/// Axes i and j meet in one point: not parallel, and within tol_length (metres) of each other.
+template <typename T>
+bool axes_intersect(const Kinematics<T>& kin, int i, int j, T tol_angle, T tol_length) {
+  return !axes_parallel(kin, i, j, tol_angle) && axis_distance(kin, i, j) <= tol_length;
+}
+
+}  // namespace geoik

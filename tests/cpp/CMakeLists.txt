@@ -1,0 +1,10 @@
+# C++ tests of the core: float and double instantiation, no heap on solve paths, round trips.
+add_executable(geoik_test_core test_core.cpp)
+target_link_libraries(geoik_test_core PRIVATE geoik::geoik)
+# Eigen counts its own allocations only with this defined; the test switches them off.
+# Eigen checks its allocations only with this defined, and through eigen_assert, so NDEBUG
+# is undone here even in a Release build.
+target_compile_definitions(geoik_test_core PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(geoik_test_core PRIVATE -UNDEBUG)
+target_compile_options(geoik_test_core PRIVATE -Wall -Wextra -Wdouble-promotion -Werror)
+add_test(NAME geoik_test_core COMMAND geoik_test_core)
