@@ -20,7 +20,10 @@ template <int R, int C> using RowMat = Eigen::Matrix<double, R, C, Eigen::RowMaj
 void require_shape(const Array& a, std::initializer_list<py::ssize_t> shape, const char* name) {
   bool ok = a.ndim() == py::ssize_t(shape.size());
   int i = 0;
-  for (py::ssize_t n : shape) ok = ok && (n < 0 || a.shape(i++) == n);
+  for (py::ssize_t n : shape) {
+    ok = ok && (n < 0 || a.shape(i) == n);  // n < 0: any length
+    ++i;
+  }
   if (!ok) throw py::value_error(std::string("_core: bad shape for `") + name + "`");
 }
 

@@ -16,8 +16,14 @@ TOL = 64 * EPS  # geoik::tol<double>(): every threshold is TOL times the problem
 UR_TOL = 1e-9  # geoik::ur_tol_angle / ur_tol_length: axes parallel, axes meeting
 
 
+def cross(a, b):
+    """a x b, written out: np.cross costs ten times more on 3-vectors."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 def hat(k):
-    """The cross-product matrix: hat(k) @ v == np.cross(k, v)."""
+    """The cross-product matrix: hat(k) @ v == cross(k, v)."""
     return np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
 
 
@@ -36,8 +42,8 @@ def wrap_to_pi(x):
 
 def _sp1_angle(p1, p2, k):
     """theta maximising p2 . R(k, theta) p1: atan2((k x p1).p2, p1_perp.p2)."""
-    kxp1 = np.cross(k, p1)
-    return np.arctan2(kxp1 @ p2, -np.cross(k, kxp1) @ p2)
+    kxp1 = cross(k, p1)
+    return np.arctan2(kxp1 @ p2, -cross(k, kxp1) @ p2)
 
 
 def sp1(p1, p2, k):
@@ -48,7 +54,7 @@ def sp1(p1, p2, k):
     """
     p1, p2, k = (np.asarray(x, dtype=float) for x in (p1, p2, k))
     t = TOL * max(np.linalg.norm(p1), np.linalg.norm(p2))
-    r1, r2 = np.linalg.norm(np.cross(k, p1)), np.linalg.norm(np.cross(k, p2))
+    r1, r2 = np.linalg.norm(cross(k, p1)), np.linalg.norm(cross(k, p2))
     is_ls = (k @ p1 - k @ p2) ** 2 + (r1 - r2) ** 2 > t * t
     theta = 0.0 if min(r1, r2) <= t else float(_sp1_angle(p1, p2, k))
     return theta, bool(is_ls)
@@ -70,8 +76,8 @@ def _sp4_roots(a_s, a_c, b, t):
 
 
 def _sp4(h, p, k, d, t):
-    kxp = np.cross(k, p)
-    return _sp4_roots(h @ kxp, -(h @ np.cross(k, kxp)), d - (h @ k) * (k @ p), t)
+    kxp = cross(k, p)
+    return _sp4_roots(h @ kxp, -(h @ cross(k, kxp)), d - (h @ k) * (k @ p), t)
 
 
 def sp4(h, p, k, d):
@@ -154,7 +160,7 @@ def to_ur_form(kin, tol_angle=UR_TOL, tol_length=UR_TOL):
             raise ValueError(f"not a UR-style arm: axes 2 and {j + 1} are not parallel")
     for a in (0, 4):
         h_a, h_b = H[:, a], H[:, a + 1]
-        if np.linalg.norm(np.cross(h_a, h_b)) <= tol_angle:
+        if np.linalg.norm(cross(h_a, h_b)) <= tol_angle:
             raise ValueError(f"not a UR-style arm: axes {a + 1} and {a + 2} are parallel")
         t, u, residual = common_point(h_a, h_b, P[:, a + 1])
         if residual > tol_length:
@@ -169,7 +175,7 @@ def to_ur_form(kin, tol_angle=UR_TOL, tol_length=UR_TOL):
 
 def _perpendicular(h):
     i = int(np.argmin(np.abs(h)))
-    x = np.cross(h, np.eye(3)[i])
+    x = cross(h, np.eye(3)[i])
     return x / np.linalg.norm(x)
 
 
@@ -189,8 +195,8 @@ def ur_ik(kin, R_0T, p_0T):
 
     # q5's Subproblem 4 coefficients. With h5 perpendicular to h2 and h6 (every UR) |A| = 1
     # and xi = sqrt(1 - (h2.v)^2) = |h2 x v|, taken from the cross product to keep q5's digits.
-    h5xh6 = np.cross(h5, h6)
-    a5_s, a5_c = h2 @ h5xh6, -(h2 @ np.cross(h5, h5xh6))
+    h5xh6 = cross(h5, h6)
+    a5_s, a5_c = h2 @ h5xh6, -(h2 @ cross(h5, h5xh6))
     wrist_perpendicular = abs(h2 @ h5) <= TOL and abs(h6 @ h5) <= TOL
     r_mid2 = p_23 @ p_23 + p_34 @ p_34 + 2.0 * (h2 @ p_23) * (h2 @ p_34)  # elbow mid-range
     x6 = _perpendicular(h6)
@@ -215,7 +221,7 @@ def ur_ik(kin, R_0T, p_0T):
 
         # q5 by Subproblem 4: h2^T R_45 h6 = h2^T R_10 R_06 h6
         if wrist_perpendicular:
-            q5, q5_ls = _sp4_roots_xi(a5_s, a5_c, h2 @ v, np.linalg.norm(np.cross(h2, v))), False
+            q5, q5_ls = _sp4_roots_xi(a5_s, a5_c, h2 @ v, np.linalg.norm(cross(h2, v))), False
         else:
             q5, q5_ls = _sp4_roots(a5_s, a5_c, h2 @ v - (h2 @ h5) * (h5 @ h6), TOL)
 
@@ -226,8 +232,8 @@ def ur_ik(kin, R_0T, p_0T):
 
             # q14 = q2 + q3 + q4 by Subproblem 1: R_14 w = v. At the wrist singularity (w, v
             # on h2) q14 = 0 if the arm reaches, else elbow mid-range (Subproblem 3).
-            singular = min(np.cross(h2, w) @ np.cross(h2, w),
-                           np.cross(h2, v) @ np.cross(h2, v)) <= TOL * TOL
+            singular = min(cross(h2, w) @ cross(h2, w),
+                           cross(h2, v) @ cross(h2, v)) <= TOL * TOL
             if not singular:
                 q14 = _sp1_angle(w, v, h2)
             elif not solve_q3(p_16 - p_45)[1]:

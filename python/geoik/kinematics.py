@@ -1,0 +1,75 @@
+"""Kinematic models: rotations, POE parameters, forward kinematics, DH conversion."""
+
+import numpy as np
+
+from . import _core
+from . import _validate as v
+
+
+def rot(k, theta):
+    """R(k, theta), rotation by theta (rad) about the unit vector k (3,): a (3, 3) array."""
+    return _core.rot(v.unit(v.fixed(k, "k", (3,)), "k"), v.scalar(theta, "theta"))
+
+
+class Kinematics:
+    """Product-of-exponentials kinematics of a 6R arm, in the base frame at q = 0.
+
+    H (3, 6): unit joint axes h1..h6 as columns. P (3, 7): p_01, p_12, ..., p_56, p_6T as
+    columns (metres), p_{i,i+1} from joint origin i to joint origin i+1 (any point on each
+    axis). R_6T (3, 3): tool orientation relative to frame 6, identity by default.
+    """
+
+    def __init__(self, H, P, R_6T=None):
+        H = v.fixed(H, "H", (3, 6))
+        P = v.fixed(P, "P", (3, 7))
+        R_6T = np.eye(3) if R_6T is None else v.fixed(R_6T, "R_6T", (3, 3))
+        for i in range(6):
+            v.unit(H[:, i], f"H[:, {i}]")
+        v.rotations(R_6T[None], "R_6T")
+        for a in (H, P, R_6T):
+            a.setflags(write=False)
+        self.H, self.P, self.R_6T = H, P, R_6T
+
+    def __repr__(self):
+        np_repr = lambda a: np.array2string(a, precision=6, suppress_small=True, separator=", ")
+        return f"Kinematics(H={np_repr(self.H)},\n  P={np_repr(self.P)},\n  R_6T={np_repr(self.R_6T)})"
+
+
+def dh_to_kin(alpha, a, d, theta=None):
+    """Classic DH (Rz(theta + q) Tz(d) Tx(a) Rx(alpha) per link, as UR publishes) to POE.
+
+    alpha, a, d, theta: (6,) each (rad, metres); theta holds joint offsets (default 0).
+    Joint i's axis is z of DH frame i-1 and its origin DH origin i-1; the tool is DH frame 6.
+    """
+    theta = np.zeros(6) if theta is None else theta
+    args = [v.fixed(x, name, (6,)) for x, name in ((alpha, "alpha"), (a, "a"), (d, "d"),
+                                                   (theta, "theta"))]
+    return Kinematics(*_core.dh_to_kin(*args))
+
+
+def fwdkin(kin, q):
+    """Forward kinematics: (R_0T, p_0T) for q of shape (6,) or (..., 6).
+
+    R_0T = R_01 R_12 ... R_56 R_6T and p_0T = p_01 + R_01 p_12 + ... + R_06 p_6T, with
+    R_{i-1,i} = R(h_i, q_i). Returns R (..., 3, 3) and p (..., 3).
+    """
+    q, leading = v.stacked(q, "q", (6,))
+    R, p = _core.fwdkin(kin.H, kin.P, kin.R_6T, q)
+    return R.reshape(leading + (3, 3)), p.reshape(leading + (3,))
+
+
+def axis_pairs(kin, tol=1e-9):
+    """Joint axis relations at q = 0, as joint numbers (1-based, as in the IK-Geo paper).
+
+    Returns {"intersecting": [(i, j), ...], "parallel": [(i, j), ...]}: pairs whose axes are
+    parallel within tol (sin of the angle), or not parallel and within tol metres.
+    """
+    sin_angle, distance = _core.axis_relations(kin.H, kin.P)
+    pairs = {"intersecting": [], "parallel": []}
+    for i in range(6):
+        for j in range(i + 1, 6):
+            if sin_angle[i, j] <= tol:
+                pairs["parallel"].append((i + 1, j + 1))
+            elif distance[i, j] <= tol:
+                pairs["intersecting"].append((i + 1, j + 1))
+    return pairs

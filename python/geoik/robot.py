@@ -1,0 +1,116 @@
+"""UR-style arms: the presets, the structure check, and all-solution inverse kinematics."""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from . import _core
+from . import _validate as v
+from .kinematics import Kinematics
+
+UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
+
+
+class IKSolutions(NamedTuple):
+    """All IK solutions of one pose or a stack: q (..., 8, 6) in rad, is_ls (..., 8).
+
+    Solution 4*b1 + 2*b5 + b3 takes root b1 of q1, b5 of q5 and b3 of q3. A subproblem with
+    only a least-squares root fills both of its branches with it, and those solutions have
+    is_ls = True: they minimise the subproblem's residual but do not reach the pose.
+    """
+    q: np.ndarray
+    is_ls: np.ndarray
+
+
+def _poses(args, name="R"):
+    """(R, p) or (T,) -> R (N, 3, 3), p (N, 3), leading shape."""
+    if len(args) == 1:
+        T, leading = v.stacked(args[0], "T", (4, 4))
+        if np.any(np.abs(T[:, 3, :] - [0.0, 0.0, 0.0, 1.0]) > 0):
+            raise ValueError("`T` must be homogeneous: its last row must be [0, 0, 0, 1]")
+        R, p = np.ascontiguousarray(T[:, :3, :3]), np.ascontiguousarray(T[:, :3, 3])
+        v.rotations(R, "T[..., :3, :3]")
+        return R, p, leading
+    if len(args) != 2:
+        raise TypeError("ik takes (R, p) or a homogeneous transform T")
+    R, leading_R = v.stacked(args[0], name, (3, 3))
+    p, leading_p = v.stacked(args[1], "p", (3,))
+    if leading_R != leading_p:
+        raise ValueError(f"`{name}` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
+                         f"{p.shape[0]} of shape {leading_p}")
+    v.rotations(R, name)
+    return R, p, leading_R
+
+
+class URRobot:
+    """A UR-style arm (axes 2, 3, 4 parallel; 1-2 and 5-6 intersecting) with its IK solver.
+
+    URRobot(kin) checks the structure (ValueError naming the failed condition) and slides the
+    joint origins into UR form (p_12 = p_56 = 0, same forward kinematics); robot.kin is that
+    normalised Kinematics. tol: rad between axes and metres between axis lines.
+    """
+
+    def __init__(self, kin, tol=UR_TOL, name=None):
+        if not isinstance(kin, Kinematics):
+            raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
+        self.kin = Kinematics(*_core.to_ur_form(kin.H, kin.P, kin.R_6T, tol, tol))
+        self.name = name
+        self._solver = _core.URSolver(self.kin.H, self.kin.P, self.kin.R_6T)
+
+    def __repr__(self):
+        return f"URRobot({self.name!r})" if self.name else f"URRobot({self.kin!r})"
+
+    def fk(self, q):
+        """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
+        q, leading = v.stacked(q, "q", (6,))
+        R, p = self._solver.fk(q)
+        return R.reshape(leading + (3, 3)), p.reshape(leading + (3,))
+
+    def ik(self, *pose):
+        """All 8 IK solutions of ik(R, p) or ik(T).
+
+        R (3, 3) and p (3,) give q (8, 6) and is_ls (8,); stacks R (..., 3, 3), p (..., 3)
+        give q (..., 8, 6), is_ls (..., 8); T is a (..., 4, 4) homogeneous transform. Poses
+        are in the frames fk returns. Angles are wrapped to [-pi, pi]. Unreachable poses get
+        least-squares solutions flagged in is_ls, not an error.
+        """
+        R, p, leading = _poses(pose)
+        Q, is_ls = self._solver.ik(R, p)
+        return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
+
+
+def robots():
+    """Names of the presets: the Universal Robots arms."""
+    return list(_core.ur_models())
+
+
+def robot(name):
+    """A preset URRobot by name (see robots()): UR's nominal DH, base = UR's Base frame,
+    tool = the flange (DH frame 6, ROS tool0)."""
+    if name not in robots():
+        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
+    (H, P, R_6T), _ = _core.ur_model(name)
+    return URRobot(Kinematics(H, P, R_6T), name=name)
+
+
+def ur_dh(name):
+    """UR's published DH lengths of a preset: {"d1", "a2", "a3", "d4", "d5", "d6"} in metres."""
+    if name not in robots():
+        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
+    return _core.ur_model(name)[1]
+
+
+def ur_ik(kin, R, p):
+    """All 8 IK solutions for kinematics already in UR form (h2 = h3 = h4, p_12 = p_56 = 0).
+
+    Same shapes and layout as URRobot.ik; use URRobot(kin) for kinematics in any other form.
+    """
+    if not _core.is_ur_form(kin.H, kin.P, kin.R_6T, UR_TOL, UR_TOL):
+        raise ValueError("`kin` is not in UR form (h2 = h3 = h4, p_12 = p_56 = 0, axes 1-2 and "
+                         "5-6 not parallel); use geoik.URRobot(kin), which converts it")
+    R, p, leading = _poses((R, p))
+    Q, is_ls = _core.URSolver(kin.H, kin.P, kin.R_6T).ik(R, p)
+    return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
+
+
+__all__ = ["IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]

@@ -1,0 +1,45 @@
+"""The C++ side: the core's own tests (float and double, no heap, NaN), and a consumer project
+that finds the installed CMake package and includes <geoik/geoik.hpp>."""
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.skipif(shutil.which("cmake") is None, reason="needs cmake")
+
+
+def run(*cmd):
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    assert result.returncode == 0, f"{' '.join(map(str, cmd))}\n{result.stdout}\n{result.stderr}"
+    return result.stdout
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory):
+    build, prefix = tmp_path_factory.mktemp("build"), tmp_path_factory.mktemp("prefix")
+    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    run("cmake", "-S", ROOT, "-B", build, *generator, "-DCMAKE_BUILD_TYPE=Release",
+        f"-DCMAKE_INSTALL_PREFIX={prefix}", "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=ON")
+    run("cmake", "--build", build, "--parallel", str(os.cpu_count() or 2))
+    run("cmake", "--install", build)
+    return build, prefix
+
+
+def test_core_tests(installed):
+    build, _ = installed
+    out = run("ctest", "--test-dir", build, "--output-on-failure")
+    assert "100% tests passed" in out
+
+
+def test_consumer_finds_installed_package(installed, tmp_path):
+    _, prefix = installed
+    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    run("cmake", "-S", ROOT / "tests" / "consumer", "-B", tmp_path, *generator,
+        f"-DCMAKE_PREFIX_PATH={prefix}", "-DCMAKE_BUILD_TYPE=Release")
+    run("cmake", "--build", tmp_path)
+    out = run(tmp_path / "consumer")
+    assert "double: 0 of 1000" in out and "float: 0 of 1000" in out

@@ -1,0 +1,126 @@
+"""Kinematic models: the seed's UR simulator poses, DH conversion, axis relations, UR form."""
+
+import numpy as np
+import pytest
+
+import geoik
+from geoik import reference as ref
+from helpers import ALL_ROBOTS, random_q, rotation_angle
+
+ex, ey, ez = np.eye(3)
+
+# UR robot simulator readings printed in the seed (UR5e): q, tool position (mm), rotation.
+rv = np.deg2rad([55.76, -153.20, 58.44])
+SIMULATOR = [
+    (np.zeros(6), [-817.2, -232.9, 62.8], ref.rot(ex, np.pi / 2)),
+    (np.full(6, np.pi / 2), [133.3, 292.5, -162.9], ref.rot(ez, np.pi / 2)),
+    (np.deg2rad([10, 20, 30, 40, 50, 60]), [-509.12, -290.14, -359.6],
+     ref.rot(rv / np.linalg.norm(rv), np.linalg.norm(rv))),
+]
+UR5E_ALPHA = [np.pi / 2, 0, 0, np.pi / 2, -np.pi / 2, 0]
+UR5E_A = [0, -0.425, -0.3922, 0, 0, 0]
+UR5E_D = [0.1625, 0, 0, 0.1333, 0.0997, 0.0996]
+
+
+@pytest.mark.parametrize("q, p_mm, R", SIMULATOR)
+def test_fk_matches_ur_simulator(q, p_mm, R):
+    # The simulator prints 0.1 mm / 0.01 mm and 0.01 degree: that is the tolerance.
+    R_0T, p_0T = geoik.robot("ur5e").fk(q)
+    assert np.abs(p_0T * 1000 - p_mm).max() < 0.06
+    assert rotation_angle(R_0T, R) < np.deg2rad(0.02)
+
+
+def test_seed_hand_written_H_is_the_slip():
+    # The seed's hand-written kin.H = [ez ey ey ey -ez ey] misses the simulator by ~0.5 m;
+    # dh_to_kin's H = [ez -ey -ey -ey -ez -ey] is the right one.
+    kin = geoik.robot("ur5e").kin
+    wrong = ref.Kinematics(np.column_stack([ez, ey, ey, ey, -ez, ey]), kin.P, kin.R_6T)
+    q, p_mm, _ = SIMULATOR[1]
+    assert np.linalg.norm(ref.fwdkin(wrong, q)[1] * 1000 - p_mm) > 100
+    np.testing.assert_array_equal(kin.H, np.column_stack([ez, -ey, -ey, -ey, -ez, -ey]))
+
+
+def test_dh_to_kin_matches_seed_printout():
+    kin = geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
+    P_seed = np.array([[0, 0, -0.425, -0.3922, 0, 0, 0],
+                       [0, 0, 0, 0, -0.1333, 0, -0.0996],
+                       [0, 0.1625, 0, 0, 0, -0.0997, 0]])
+    np.testing.assert_allclose(kin.P, P_seed, atol=1e-15)
+    np.testing.assert_allclose(kin.H, np.column_stack([ez, -ey, -ey, -ey, -ez, -ey]), atol=1e-15)
+    np.testing.assert_allclose(kin.R_6T, ref.rot(ex, np.pi / 2), atol=1e-15)
+    ref_kin = ref.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
+    np.testing.assert_allclose(kin.P, ref_kin.P, atol=1e-15)
+
+
+def test_axis_pairs_match_seed_printout():
+    pairs = geoik.axis_pairs(geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D))
+    consecutive = lambda ps: [(i, j) for i, j in ps if j == i + 1]
+    assert consecutive(pairs["intersecting"]) == [(1, 2), (4, 5), (5, 6)]
+    assert consecutive(pairs["parallel"]) == [(2, 3), (3, 4)]
+
+
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_presets_are_the_dh_chain(name):
+    # Preset FK = classic DH FK of UR's numbers, composed link by link with 4x4 matrices.
+    dh = geoik.ur_dh(name)
+    a = [0, dh["a2"], dh["a3"], 0, 0, 0]
+    d = [dh["d1"], 0, 0, dh["d4"], dh["d5"], dh["d6"]]
+    q = random_q(np.random.default_rng(7), 50)
+    R, p = geoik.robot(name).fk(q)
+    for i in range(len(q)):
+        T = np.eye(4)
+        for j in range(6):
+            ct, st = np.cos(q[i, j]), np.sin(q[i, j])
+            ca, sa = np.cos(UR5E_ALPHA[j]), np.sin(UR5E_ALPHA[j])
+            T = T @ np.array([[ct, -st * ca, st * sa, a[j] * ct], [st, ct * ca, -ct * sa, a[j] * st],
+                              [0, sa, ca, d[j]], [0, 0, 0, 1]])
+        assert np.abs(T[:3, :3] - R[i]).max() < 1e-14, f"{name} case {i}"
+        assert np.abs(T[:3, 3] - p[i]).max() < 1e-14, f"{name} case {i}"
+
+
+def test_fk_agrees_with_reference_on_non_symmetric_R():
+    rng = np.random.default_rng(8)
+    H = rng.normal(size=(3, 6))
+    kin = geoik.Kinematics(H / np.linalg.norm(H, axis=0), rng.normal(size=(3, 7)),
+                           ref.rot(np.array([0.6, 0.8, 0]), 0.7))
+    assert np.abs(kin.R_6T - kin.R_6T.T).max() > 0.1  # a transposed read would show
+    q = random_q(rng, 20)
+    R, p = geoik.fwdkin(kin, q)
+    for i in range(20):
+        R_ref, p_ref = ref.fwdkin(kin, q[i])
+        np.testing.assert_allclose(R[i], R_ref, atol=1e-14)
+        np.testing.assert_allclose(p[i], p_ref, atol=1e-14)
+
+
+def test_ur_form_slides_origins_and_keeps_fk():
+    kin = geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
+    robot = geoik.URRobot(kin)
+    assert np.abs(robot.kin.P[:, [1, 5]]).max() == 0
+    q = random_q(np.random.default_rng(9), 100)
+    R_a, p_a = geoik.fwdkin(kin, q)
+    R_b, p_b = robot.fk(q)
+    assert np.abs(R_a - R_b).max() < 1e-14 and np.abs(p_a - p_b).max() < 1e-14
+    ref_kin = ref.to_ur_form(ref.Kinematics(kin.H, kin.P, kin.R_6T))
+    np.testing.assert_allclose(robot.kin.P, ref_kin.P, atol=1e-15)
+
+
+def _ur5e_dh_kin():
+    return geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.01) @ H[:, 2]),
+     r"axes 2 and 3 are not parallel, \|h3 - h2\| = 0\.01"),
+    (lambda H, P: H.__setitem__((slice(None), 3), -H[:, 3]), "axis 4 is antiparallel to axis 2"),
+    (lambda H, P: P.__setitem__((slice(None), 1), P[:, 1] + 0.002 * ex),
+     "axes 1 and 2 do not intersect: they pass 0.002 m apart"),
+    (lambda H, P: P.__setitem__((slice(None), 5), P[:, 5] + 0.003 * ex),
+     "axes 5 and 6 do not intersect: they pass 0.003 m apart"),
+    (lambda H, P: H.__setitem__((slice(None), 0), H[:, 1]), "axes 1 and 2 are parallel"),
+])
+def test_not_ur_structure_is_named(change, message):
+    kin = _ur5e_dh_kin()
+    H, P = kin.H.copy(), kin.P.copy()
+    change(H, P)
+    with pytest.raises(ValueError, match=message):
+        geoik.URRobot(geoik.Kinematics(H, P, kin.R_6T))
