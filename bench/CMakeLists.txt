@@ -1,0 +1,4 @@
+# geoik_bench: ns per call of the subproblems and the UR solver, with Google Benchmark.
+find_package(benchmark REQUIRED)
+add_executable(geoik_bench bench.cpp)
+target_link_libraries(geoik_bench PRIVATE geoik::geoik benchmark::benchmark)
