@@ -6,7 +6,8 @@ import pytest
 
 import geoik
 from geoik import reference as ref
-from helpers import random_unit, wrapped
+from geoik.metrics import wrapped
+from helpers import random_unit
 
 N = 1000
 GRID = np.linspace(-np.pi, np.pi, 7201)  # 0.05 degree steps, for global optimality

@@ -6,7 +6,8 @@ import pytest
 
 import geoik
 from geoik import reference as ref
-from helpers import ALL_ROBOTS, random_q, reference_kin, rotation_angle, wrapped
+from geoik.metrics import rotation_angle, wrapped
+from helpers import ALL_ROBOTS, random_q, reference_kin
 
 N_ROUND_TRIP = 10_000
 

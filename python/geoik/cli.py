@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from . import reference
+from .metrics import rotation_angle, wrapped
 from .robot import robot, robots
 
 SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position (mm)
@@ -18,26 +19,15 @@ SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position
 ]
 
 
-def _wrapped(x):
-    return (x + np.pi) % (2 * np.pi) - np.pi
-
-
-def _rotation_angle(R_a, R_b):
-    M = np.swapaxes(R_a, -1, -2) @ R_b
-    s = 0.5 * np.linalg.norm(np.stack([M[..., 2, 1] - M[..., 1, 2], M[..., 0, 2] - M[..., 2, 0],
-                                       M[..., 1, 0] - M[..., 0, 1]], axis=-1), axis=-1)
-    return np.arctan2(s, 0.5 * (np.trace(M, axis1=-2, axis2=-1) - 1.0))
-
-
 def _round_trip(r, n, seed):
     q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, 6))
     R, p = r.fk(q)
     Q, is_ls = r.ik(R, p)
-    joint = np.abs(_wrapped(Q - q[:, None])).max(axis=2).min(axis=1)
+    joint = np.abs(wrapped(Q - q[:, None])).max(axis=2).min(axis=1)
     R_ik, p_ik = r.fk(Q)
     exact = ~is_ls
     pos = np.linalg.norm(p_ik - p[:, None], axis=2)[exact]
-    ori = _rotation_angle(R_ik, R[:, None])[exact]
+    ori = rotation_angle(R_ik, R[:, None])[exact]
     return joint, pos, ori, np.mean(joint < 1e-6)
 
 
