@@ -32,13 +32,18 @@ Vec3d vec3(const Array& a, const char* name) {
   return Vec3d(a.data());
 }
 
-Kinematics<double> kinematics(const Array& H, const Array& P, const Array& R_6T) {
+Kinematics<double> kinematics(const Array& H, const Array& P) {
   require_shape(H, {3, 6}, "H");
   require_shape(P, {3, 7}, "P");
-  require_shape(R_6T, {3, 3}, "R_6T");
   Kinematics<double> kin;
   kin.H = Eigen::Map<const RowMat<3, 6>>(H.data());
   kin.P = Eigen::Map<const RowMat<3, 7>>(P.data());
+  return kin;
+}
+
+Kinematics<double> kinematics(const Array& H, const Array& P, const Array& R_6T) {
+  require_shape(R_6T, {3, 3}, "R_6T");
+  Kinematics<double> kin = kinematics(H, P);
   kin.R_6T = Eigen::Map<const RowMat<3, 3>>(R_6T.data());
   return kin;
 }
@@ -169,7 +174,7 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("axis_relations", [](const Array& H, const Array& P) {
     // sin of the angle and distance between every pair of axes, (6, 6) each.
-    const Kinematics<double> kin = kinematics(H, P, Array(py::array_t<double>({3, 3})));
+    const Kinematics<double> kin = kinematics(H, P);
     Array s({6, 6}), dist({6, 6});
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
