@@ -36,12 +36,13 @@ def test_round_trip(name):
     assert np.isfinite(Q).all()
 
 
-@pytest.mark.parametrize("name, n", [(name, 2000 if name == "ur5e" else 200)
-                                     for name in ALL_ROBOTS])
-def test_agrees_with_reference(name, n):
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_agrees_with_reference(name):
+    # The same 10,000 poses as the round trip, solution by solution (same branch order).
     robot = geoik.robot(name)
     kin = reference_kin(robot)
-    q = random_q(np.random.default_rng(2000 + ALL_ROBOTS.index(name)), n)
+    n = N_ROUND_TRIP
+    q = random_q(np.random.default_rng(1000 + ALL_ROBOTS.index(name)), n)
     R, p = robot.fk(q)
     Q, is_ls = robot.ik(R, p)
     for i in range(n):
