@@ -112,6 +112,20 @@ struct URSolver {
   }
 };
 
+/// The first of a stack of matrices (N, 3, 3) that is not a rotation: max |R^T R - I| above
+/// tol, or det <= 0. Returns (index or -1, its error, its determinant); one pass, no copies.
+py::tuple first_non_rotation(const Array& R, double tol) {
+  require_shape(R, {-1, 3, 3}, "R");
+  const double* data = R.data();
+  for (py::ssize_t i = 0; i < R.shape(0); ++i) {
+    const Mat3d M = Eigen::Map<const RowMat<3, 3>>(data + 9 * i);
+    const double err = (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
+    const double det = M.determinant();
+    if (!(err <= tol) || !(det > 0)) return py::make_tuple(i, err, det);
+  }
+  return py::make_tuple(-1, 0.0, 1.0);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -141,6 +155,8 @@ PYBIND11_MODULE(_core, m) {
     const auto s = sp4(vec3(h, "h"), vec3(p, "p"), vec3(k, "k"), d);
     return py::make_tuple(roots(s), s.is_ls[0]);
   }, py::arg("h"), py::arg("p"), py::arg("k"), py::arg("d"));
+
+  m.def("first_non_rotation", &first_non_rotation, py::arg("R"), py::arg("tol"));
 
   m.def("rot", [](const Array& k, double theta) {
     Array R({3, 3});

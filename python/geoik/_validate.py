@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from . import _core
+
 ROTATION_TOL = 1e-6  # max |R^T R - I| entry accepted as a rotation matrix
 
 
@@ -68,11 +70,8 @@ def unit(a, name, tol=1e-9):
 
 def rotations(R, name):
     """R (N, 3, 3): each orthonormal within ROTATION_TOL with det > 0, else ValueError naming it."""
-    err = np.abs(np.einsum("nji,njk->nik", R, R) - np.eye(3)).max(axis=(1, 2))
-    det = np.linalg.det(R)
-    bad = np.flatnonzero((err > ROTATION_TOL) | (det <= 0))
-    if bad.size:
-        i = bad[0]
+    i, err, det = _core.first_non_rotation(R, ROTATION_TOL)
+    if i >= 0:
         where = f"{name}[{i}]" if R.shape[0] > 1 else name
-        raise ValueError(f"{where} is not a rotation matrix: max |R^T R - I| = {err[i]:.3g} "
-                         f"(tolerance {ROTATION_TOL:g}), det = {det[i]:.6g}")
+        raise ValueError(f"{where} is not a rotation matrix: max |R^T R - I| = {err:.3g} "
+                         f"(tolerance {ROTATION_TOL:g}), det = {det:.6g}")
