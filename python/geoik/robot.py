@@ -22,7 +22,7 @@ class IKSolutions(NamedTuple):
     is_ls: np.ndarray
 
 
-def _poses(args, name="R"):
+def _poses(args):
     """(R, p) or (T,) -> R (N, 3, 3), p (N, 3), leading shape."""
     if len(args) == 1:
         T, leading = v.stacked(args[0], "T", (4, 4))
@@ -33,12 +33,12 @@ def _poses(args, name="R"):
         return R, p, leading
     if len(args) != 2:
         raise TypeError("ik takes (R, p) or a homogeneous transform T")
-    R, leading_R = v.stacked(args[0], name, (3, 3))
+    R, leading_R = v.stacked(args[0], "R", (3, 3))
     p, leading_p = v.stacked(args[1], "p", (3,))
     if leading_R != leading_p:
-        raise ValueError(f"`{name}` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
+        raise ValueError(f"`R` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
                          f"{p.shape[0]} of shape {leading_p}")
-    v.rotations(R, name)
+    v.rotations(R, "R")
     return R, p, leading_R
 
 

@@ -68,14 +68,14 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
   const Vec3<T> h5xh6 = h5.cross(h6);
   const T a5_s = h2.dot(h5xh6), a5_c = -h2.dot(h5.cross(h5xh6));
   const bool wrist_perpendicular = std::abs(h2.dot(h5)) <= eps && std::abs(h6.dot(h5)) <= eps;
-  // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
-  const T r_mid2 = p_23.squaredNorm() + p_34.squaredNorm() + T(2) * h2.dot(p_23) * h2.dot(p_34);
   const Vec3<T> x6 = detail::perpendicular(h6);
+  const T l2_23 = p_23.squaredNorm(), l2_34 = p_34.squaredNorm();
+  // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
+  const T r_mid2 = l2_23 + l2_34 + T(2) * h2.dot(p_23) * h2.dot(p_34);
   // q3 by Subproblem 3, ||R_23 p_34 + p_23|| = ||d|| (p1 = -p_34, p2 = p_23), in its SP4 form.
+  const T t3 = eps * std::sqrt(l2_23 * l2_34);
   const auto solve_q3 = [&](const Vec3<T>& d) {
-    return detail::sp4<T>(
-        p_23, -p_34, h2, T(0.5) * (p_23.squaredNorm() + p_34.squaredNorm() - d.squaredNorm()),
-        eps * p_23.norm() * p_34.norm());
+    return detail::sp4<T>(p_23, -p_34, h2, T(0.5) * (l2_23 + l2_34 - d.squaredNorm()), t3);
   };
 
   const Mat3<T> R_06 = R_0T * kin.R_6T.transpose();
