@@ -220,7 +220,5 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init([](const Array& H, const Array& P, const Array& R_6T) {
              return URSolver{kinematics(H, P, R_6T)};
            }), py::arg("H"), py::arg("P"), py::arg("R_6T"))
-      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"))
-      .def("fk", [](const URSolver& s, const Array& q) { return fwdkin_batch(s.kin, q); },
-           py::arg("q"));
+      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"));
 }

@@ -94,20 +94,20 @@ def test_unreachable_poses_get_continuous_least_squares():
     assert jumps.max() < 0.2, f"largest joint jump between neighbouring poses: {jumps.max():.3g}"
 
 
-def test_least_squares_beats_neighbours():
-    # Out of reach, a least-squares solution's position error is not beaten by perturbing it.
+def test_least_squares_keeps_orientation_exact():
+    # Out of reach, only the position is given up: q14, q5 and q6 come from the orientation,
+    # so every least-squares solution still reproduces R exactly, and its position error is
+    # at least the distance from the target to the reachable sphere.
     robot = geoik.robot("ur5e")
     R, p = robot.fk(np.array([0.1, -0.4, 0.2, 0.3, 1.0, -0.5]))
-    p_far = p * 3.0
-    Q, is_ls = robot.ik(R, p_far)
-    assert is_ls.all()
-    rng = np.random.default_rng(3)
-    for i in range(8):
-        here = np.linalg.norm(robot.fk(Q[i])[1] - p_far)
-        gap = np.linalg.norm(p_far) - 1.0  # at least this far from any reachable point
-        assert here >= gap
-        nearby = Q[i] + 1e-4 * rng.normal(size=(200, 6))
-        assert here <= np.linalg.norm(robot.fk(nearby)[1] - p_far, axis=1).min() + 1e-3
+    reach = 0.425 + 0.3922 + 0.1333 + 0.0997 + 0.0996 + 0.1625  # sum of all link lengths
+    for scale in (1.5, 3.0):
+        Q, is_ls = robot.ik(R, p * scale)
+        assert is_ls.all(), f"scale {scale}"
+        R_ik, p_ik = robot.fk(Q)
+        assert rotation_angle(R_ik, R).max() < 1e-12, f"scale {scale}"
+        gap = np.linalg.norm(p * scale) - reach
+        assert gap > 0 and (np.linalg.norm(p_ik - p * scale, axis=1) >= gap).all()
 
 
 def test_shapes_single_stack_and_transform():

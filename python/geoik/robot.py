@@ -6,7 +6,7 @@ import numpy as np
 
 from . import _core
 from . import _validate as v
-from .kinematics import Kinematics
+from .kinematics import Kinematics, fwdkin
 
 UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
 
@@ -62,9 +62,7 @@ class URRobot:
 
     def fk(self, q):
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
-        q, leading = v.stacked(q, "q", (6,))
-        R, p = self._solver.fk(q)
-        return R.reshape(leading + (3, 3)), p.reshape(leading + (3,))
+        return fwdkin(self.kin, q)
 
     def ik(self, *pose):
         """All 8 IK solutions of ik(R, p) or ik(T).
@@ -74,9 +72,18 @@ class URRobot:
         are in the frames fk returns. Angles are wrapped to [-pi, pi]. Unreachable poses get
         least-squares solutions flagged in is_ls, not an error.
         """
-        R, p, leading = _poses(pose)
-        Q, is_ls = self._solver.ik(R, p)
-        return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
+        return _solve(self._solver, pose)
+
+
+def _solve(solver, pose):
+    R, p, leading = _poses(pose)
+    Q, is_ls = solver.ik(R, p)
+    return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
+
+
+def _check_name(name):
+    if name not in robots():
+        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
 
 
 def robots():
@@ -87,16 +94,14 @@ def robots():
 def robot(name):
     """A preset URRobot by name (see robots()): UR's nominal DH, base = UR's Base frame,
     tool = the flange (DH frame 6, ROS tool0)."""
-    if name not in robots():
-        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
+    _check_name(name)
     (H, P, R_6T), _ = _core.ur_model(name)
     return URRobot(Kinematics(H, P, R_6T), name=name)
 
 
 def ur_dh(name):
     """UR's published DH lengths of a preset: {"d1", "a2", "a3", "d4", "d5", "d6"} in metres."""
-    if name not in robots():
-        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
+    _check_name(name)
     return _core.ur_model(name)[1]
 
 
@@ -108,9 +113,7 @@ def ur_ik(kin, R, p):
     if not _core.is_ur_form(kin.H, kin.P, kin.R_6T, UR_TOL, UR_TOL):
         raise ValueError("`kin` is not in UR form (h2 = h3 = h4, p_12 = p_56 = 0, axes 1-2 and "
                          "5-6 not parallel); use geoik.URRobot(kin), which converts it")
-    R, p, leading = _poses((R, p))
-    Q, is_ls = _core.URSolver(kin.H, kin.P, kin.R_6T).ik(R, p)
-    return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
+    return _solve(_core.URSolver(kin.H, kin.P, kin.R_6T), (R, p))
 
 
 __all__ = ["IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]

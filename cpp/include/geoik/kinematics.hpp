@@ -17,10 +17,6 @@ template <typename T> struct Kinematics {
   Eigen::Matrix<T, 3, 6> H = Eigen::Matrix<T, 3, 6>::Zero();
   Eigen::Matrix<T, 3, 7> P = Eigen::Matrix<T, 3, 7>::Zero();
   Mat3<T> R_6T = Mat3<T>::Identity();
-
-  template <typename U> Kinematics<U> cast() const {
-    return {H.template cast<U>(), P.template cast<U>(), R_6T.template cast<U>()};
-  }
 };
 
 /// A rigid pose: orientation R and position p of a frame.
