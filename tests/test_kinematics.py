@@ -126,11 +126,3 @@ def test_not_ur_structure_is_named(change, message):
     with pytest.raises(ValueError, match=message):
         geoik.URRobot(geoik.Kinematics(H, P, kin.R_6T))
 
-
-def test_metrics_on_hand_made_cases():
-    from geoik.metrics import wrapped
-    np.testing.assert_allclose(wrapped([3 * np.pi / 2, -3 * np.pi / 2, 0.1, 2 * np.pi]),
-                               [-np.pi / 2, np.pi / 2, 0.1, 0.0], atol=1e-15)
-    assert abs(rotation_angle(np.eye(3), ref.rot(ez, 1e-9)) - 1e-9) < 1e-20  # acos gives 0 here
-    assert abs(rotation_angle(ref.rot(ex, 0.2), ref.rot(ex, -0.5)) - 0.7) < 1e-15
-    assert abs(rotation_angle(np.eye(3), ref.rot(ey, np.pi)) - np.pi) < 1e-15

@@ -94,6 +94,28 @@ def test_unreachable_poses_get_continuous_least_squares():
     assert jumps.max() < 0.2, f"largest joint jump between neighbouring poses: {jumps.max():.3g}"
 
 
+
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_folds_keep_their_exact_double_root(name):
+    # Elbow stretched and wrist centre in the plane of axes 1, 2: q3's or q1's tangent case.
+    # A solution that reproduces the pose to 1e-12 is not flagged least-squares (measured
+    # before the fold tolerance: 0.1-0.3% of elbow poses were; after, at most 6 in 50,000,
+    # all within 1e-13 to 1e-12 m). One pose in these 440,000 keeps only flagged solutions
+    # (ur3e, best 3e-12 m): it is also 4e-12 m from the shoulder fold, where q1 is sqrt-
+    # sensitive (error 4e-11 rad) and passes the error on to q3's fold.
+    from geoik import posesets
+    from geoik.metrics import pose_errors
+    robot = geoik.robot(name)
+    rng = np.random.default_rng(11)
+    for s in (posesets.elbow(robot, 20_000, rng), posesets.shoulder(robot, 20_000, rng)):
+        Q, is_ls = robot.ik(s.R, s.p)
+        pos, ori = pose_errors(robot.fk, Q, s.R, s.p)
+        err = np.maximum(pos, ori)
+        best_exact = np.where(is_ls, np.inf, err).min(axis=1)
+        assert (best_exact < 1e-12).sum() >= len(s.p) - 1, s.name
+        assert err.min(axis=1).max() < 1e-11, s.name
+        assert ((err < 1e-12) & is_ls).sum() <= 4, s.name
+
 def test_least_squares_keeps_orientation_exact():
     # Out of reach, only the position is given up: q14, q5 and q6 come from the orientation,
     # so every least-squares solution still reproduces R exactly, and its position error is

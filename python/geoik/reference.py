@@ -13,6 +13,7 @@ import numpy as np
 
 EPS = np.finfo(np.float64).eps
 TOL = 64 * EPS  # geoik::tol<double>(): every threshold is TOL times the problem's lengths
+FOLD_TOL = max(TOL, 1e-12)  # ur_ik's shoulder and elbow folds (q1, q3 tangents): ur_ik.hpp
 UR_TOL = 1e-9  # geoik::ur_tol_angle / ur_tol_length: axes parallel, axes meeting
 
 
@@ -203,13 +204,13 @@ def ur_ik(kin, R_0T, p_0T):
 
     def solve_q3(d):  # Subproblem 3: ||R(h2, q3) p_34 + p_23|| = ||d||, in SP4 form
         return _sp4(p_23, -p_34, h2, 0.5 * (p_23 @ p_23 + p_34 @ p_34 - d @ d),
-                    TOL * np.linalg.norm(p_23) * np.linalg.norm(p_34))
+                    FOLD_TOL * np.linalg.norm(p_23) * np.linalg.norm(p_34))
 
     R_06 = R_0T @ kin.R_6T.T
     p_06 = p_0T - P[:, 0] - R_06 @ P[:, 6]
 
     # q1 by Subproblem 4: h2^T R_10 p_06 = h2^T (p_23 + p_34 + p_45)
-    q1, q1_ls = _sp4(h2, p_06, -h1, h2 @ (p_23 + p_34 + p_45), TOL * np.linalg.norm(p_06))
+    q1, q1_ls = _sp4(h2, p_06, -h1, h2 @ (p_23 + p_34 + p_45), FOLD_TOL * np.linalg.norm(p_06))
 
     Q, is_ls = np.zeros((8, 6)), np.zeros(8, dtype=bool)
     for b1 in range(2):

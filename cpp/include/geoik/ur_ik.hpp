@@ -60,6 +60,12 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
   const Vec3<T> h1 = kin.H.col(0), h2 = kin.H.col(1), h5 = kin.H.col(4), h6 = kin.H.col(5);
   const Vec3<T> p_23 = kin.P.col(2), p_34 = kin.P.col(3), p_45 = kin.P.col(4);
   const T eps = tol<T>();
+  // The shoulder and elbow folds (q1's and q3's tangent cases) see the pose through several
+  // rotations, so their residual carries more rounding than a subproblem's own inputs: with
+  // tol<double>() = 1.4e-14, 0.1-0.3% of elbow-stretched poses lost their exact double root
+  // (pose reproduced to 6e-14 m but flagged least-squares); a relative 1e-12 admits them.
+  // float's own tolerance is already coarser than its rounding.
+  const T fold = std::max(eps, T(1e-12));
 
   // Pose-independent: q5's Subproblem 4 coefficients, h2^T R(h5, q5) h6 = a_s s5 + a_c c5 + ...
   // When h5 is perpendicular to h2 and h6 (every UR), |A| = 1 and the root offset
@@ -73,7 +79,7 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
   // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
   const T r_mid2 = l2_23 + l2_34 + T(2) * h2.dot(p_23) * h2.dot(p_34);
   // q3 by Subproblem 3, ||R_23 p_34 + p_23|| = ||d|| (p1 = -p_34, p2 = p_23), in its SP4 form.
-  const T t3 = eps * std::sqrt(l2_23 * l2_34);
+  const T t3 = fold * std::sqrt(l2_23 * l2_34);
   const auto solve_q3 = [&](const Vec3<T>& d) {
     return detail::sp4<T>(p_23, -p_34, h2, T(0.5) * (l2_23 + l2_34 - d.squaredNorm()), t3);
   };
@@ -81,7 +87,7 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
   const Mat3<T> R_06 = R_0T * kin.R_6T.transpose();
   const Vec3<T> p_06 = p_0T - kin.P.col(0) - R_06 * kin.P.col(6);
   const SolutionSet<T, 2> q1 =
-      detail::sp4<T>(h2, p_06, -h1, h2.dot(p_23 + p_34 + p_45), eps * p_06.norm());
+      detail::sp4<T>(h2, p_06, -h1, h2.dot(p_23 + p_34 + p_45), fold * p_06.norm());
 
   SolutionSet<Vec6<T>, 8> Q;
   for (int b1 = 0; b1 < 2; ++b1) {
