@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Sets up geoik on a fresh Debian machine with Python 3.10+: the system packages it builds
-# with (only those missing), a virtual environment in .venv, and geoik with its test extras.
+# with (only those missing), a virtual environment in .venv, geoik with its test extras (which
+# include the peer solvers it is compared with and matplotlib), and the C++ microbenchmark in
+# build/bench, where `geoik evaluate` finds it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 missing=()
 [ -f /usr/include/eigen3/Eigen/Core ] || missing+=(libeigen3-dev)
+[ -f /usr/include/benchmark/benchmark.h ] || missing+=(libbenchmark-dev)
 command -v g++ >/dev/null || missing+=(g++)
 command -v cmake >/dev/null || missing+=(cmake)
 python3 -c 'import ensurepip' 2>/dev/null || missing+=(python3-venv)
@@ -19,3 +22,7 @@ fi
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q ".[test]"
+
+cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DGEOIK_BUILD_BENCH=ON \
+  -DGEOIK_INSTALL=OFF >/dev/null
+cmake --build build/bench --target geoik_bench -j 2 >/dev/null

@@ -1,0 +1,225 @@
+"""The evaluation of the seed, reproduced and extended: accuracy, singular and unreachable
+poses, timing, and the same measures for other solvers, as one JSON-ready dict.
+
+Rules (the same for every solver, all measured with geoik's forward kinematics):
+- A solution "claims exact" unless its solver flags it least-squares (ur-analytic-ik flags
+  nothing: all its solutions claim exact).
+- Joint error: Euclidean norm of the wrapped difference between the generating q and the
+  solver's closest solution. Success: that error is below SUCCESS_TOL.
+- Pose error of a solution: position error (m) and orientation error (rad, the angle of
+  R_ik^T R, from atan2) of its forward kinematics.
+- Valid: a solution reproduces the pose within VALID_TOL (m and rad). Exact but flagged
+  least-squares: flagged, yet within EXACT_TOL. Wrong: claims exact, but misses by more than
+  VALID_TOL. NaN: a returned solution with a non-finite angle.
+"""
+
+import os
+import platform
+import time
+
+import numpy as np
+
+from . import metrics, microbench, peers, posesets, reference
+from .robot import robot as preset, robots
+
+SUCCESS_TOL = 1e-6
+VALID_TOL = 1e-6
+EXACT_TOL = 1e-12
+
+SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position (mm)
+    ([0, 0, 0, 0, 0, 0], [-817.2, -232.9, 62.8]),
+    ([90, 90, 90, 90, 90, 90], [133.3, 292.5, -162.9]),
+    ([10, 20, 30, 40, 50, 60], [-509.12, -290.14, -359.6]),
+]
+
+
+class Solver:
+    """A solver under evaluation: solve(R (N,3,3), p (N,3)) -> Q (N, M, 6) padded with NaN
+    rows, flagged (N, M), returned (N, M) (False on padding)."""
+
+    def __init__(self, name, version, solve_one=None, solve_stack=None):
+        self.name, self.version = name, version
+        self.solve_one, self.solve_stack = solve_one, solve_stack
+
+    def solve(self, R, p):
+        if self.solve_stack is not None:
+            Q, is_ls = self.solve_stack(R, p)
+            return Q, is_ls, np.ones(is_ls.shape, dtype=bool)
+        sols = [self.solve_one(R[i], p[i]) for i in range(len(p))]
+        m = max([len(Q) for Q, _ in sols] + [1])
+        Q = np.full((len(p), m, 6), np.nan)
+        flagged = np.zeros((len(p), m), dtype=bool)
+        returned = np.zeros((len(p), m), dtype=bool)
+        for i, (Q_i, ls_i) in enumerate(sols):
+            k = len(Q_i)
+            Q[i, :k], returned[i, :k] = Q_i, True
+            if ls_i is not None:
+                flagged[i, :k] = ls_i
+        return Q, flagged, returned
+
+
+def solvers(robot):
+    """geoik and every importable peer, bound to robot; and {peer: why it is missing}."""
+    from . import __version__
+    found, missing = peers.available(robot)
+    out = [Solver("geoik", __version__, solve_one=robot.ik, solve_stack=robot.ik)]
+    out += [Solver(p.name, p.version, solve_one=p.ik) for p in found]
+    return out, found, missing
+
+
+def _summary(x):
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return {"median": None, "p95": None, "max": None}
+    return {"median": float(np.median(x)), "p95": float(np.percentile(x, 95)),
+            "max": float(x.max())}
+
+
+def _errors(robot, R, p, Q, flagged, returned):
+    pos, ori = metrics.pose_errors(robot.fk, Q, R, p)
+    err = np.fmax(pos, ori)
+    finite = returned & np.all(np.isfinite(Q), axis=-1)
+    return pos, ori, err, finite
+
+
+def accuracy(robot, solver, q):
+    """Round trip on generating joint vectors q (N, 6). Returns (summary dict, raw arrays)."""
+    R, p = robot.fk(q)
+    Q, flagged, returned = solver.solve(R, p)
+    pos, ori, err, finite = _errors(robot, R, p, Q, flagged, returned)
+    _, joint = metrics.closest(np.where(finite[..., None], Q, np.nan), q)
+    claims = finite & ~flagged
+    raw = {"joint": joint, "position": pos[claims], "orientation": ori[claims]}
+    return {
+        "poses": int(len(q)),
+        "success": float(np.mean(joint < SUCCESS_TOL)),
+        "solutions_per_pose": float(returned.sum() / len(q)),
+        "joint": _summary(joint),
+        "position": _summary(raw["position"]),
+        "orientation": _summary(raw["orientation"]),
+        "wrong": int(np.sum(claims & (err > VALID_TOL))),
+        "nan": int(np.sum(returned & ~finite)),
+    }, raw
+
+
+def boundary(robot, solver, s):
+    """Behaviour on one PoseSet (singular, or beyond the reach when s.q is None)."""
+    Q, flagged, returned = solver.solve(s.R, s.p)
+    pos, ori, err, finite = _errors(robot, s.R, s.p, Q, flagged, returned)
+    claims = finite & ~flagged
+    out = {
+        "poses": int(len(s.p)),
+        "answered": int(np.sum(finite.any(axis=1))),
+        "valid": int(np.sum((finite & (err <= VALID_TOL)).any(axis=1))),
+        "exact_flagged_ls": int(np.sum(finite & flagged & (err <= EXACT_TOL))),
+        "wrong": int(np.sum(claims & (err > VALID_TOL))),
+        "nan": int(np.sum(returned & ~finite)),
+    }
+    if s.q is None:
+        # Best answer among those that keep the orientation: no such solution can be
+        # closer than the gap (posesets.beyond), so the ratio is >= 1 and 1 is optimal.
+        keeps = finite & (ori <= VALID_TOL)
+        best = np.where(keeps, pos, np.inf).min(axis=1)
+        ratio = best[np.isfinite(best)] / s.gap
+        out["gap"] = s.gap
+        out["kept_orientation"] = int(np.isfinite(best).sum())
+        out["best_over_gap"] = _summary(ratio)
+    return out
+
+
+def _per_pose_ns(fn, count, repeat):
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best / count * 1e9
+
+
+def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
+    """Python ns per pose: one pose per call, geoik's stacked call, EAIK's batched call, and
+    the NumPy reference."""
+    m = min(m_single, len(p))
+    out = {}
+    for s in solver_list:
+        out[s.name] = {"single": _per_pose_ns(
+            lambda: [s.solve_one(R[i], p[i]) for i in range(m)], m, repeat)}
+    out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p), len(p), repeat)
+    for peer in found:
+        if isinstance(peer, peers.EAIK):
+            out[peer.name]["stacked"] = _per_pose_ns(lambda: peer.ik_batch(R, p, 1), len(p),
+                                                     repeat)
+    kin = reference.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
+    k = min(50, len(p))
+    out["NumPy reference"] = {"single": _per_pose_ns(
+        lambda: [reference.ur_ik(kin, R[i], p[i]) for i in range(k)], k, 1)}
+    return out
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
+        cpu = names[0] if names else cpu
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "numpy": np.__version__, "system": platform.platform()}
+
+
+def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
+             bench_min_time=0.2, progress=lambda stage: None):
+    """Runs the evaluation for the preset `name`. Returns (results dict, raw error arrays)."""
+    robot = preset(name)
+    results = {"robot": name, "n": n, "seed": seed, "machine": machine(),
+               "tolerances": {"success": SUCCESS_TOL, "valid": VALID_TOL, "exact": EXACT_TOL}}
+
+    progress("seed checks")
+    ur5e = preset("ur5e")
+    results["simulator"] = [{"q_deg": q, "p_mm": (ur5e.fk(np.deg2rad(q))[1] * 1000).tolist(),
+                             "simulator_mm": p_mm} for q, p_mm in SIMULATOR]
+    Q0, ls0 = robot.ik(*robot.fk(np.zeros(6)))
+    results["zero_pose"] = {"Q": Q0.tolist(), "is_ls": ls0.tolist()}
+
+    solver_list, found, missing = solvers(robot)
+    results["solvers"] = {s.name: s.version for s in solver_list}
+    results["missing_peers"] = missing
+    q_mapping = np.random.default_rng(seed + 1).uniform(-np.pi, np.pi, (100, 6))
+    results["mapping_error"] = {p.name: float(p.mapping_error(q_mapping)) for p in found}
+
+    q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, 6))
+    results["accuracy"], raw = {}, {}
+    for s in solver_list:
+        progress(f"accuracy: {s.name}")
+        results["accuracy"][s.name], raw[s.name] = accuracy(robot, s, q)
+
+    progress("accuracy: every preset")
+    geoik_only = {}
+    for other in robots():
+        r = preset(other)
+        geoik_only[other], _ = accuracy(r, Solver("geoik", "", solve_stack=r.ik), q)
+    results["presets"] = geoik_only
+
+    results["boundary"] = {}
+    for s_set in posesets.standard_sets(robot, max(n // 10, 10), seed + 2):
+        progress(f"boundary: {s_set.name}")
+        results["boundary"][s_set.name] = {s.name: boundary(robot, s, s_set)
+                                           for s in solver_list}
+
+    progress("timing: Python")
+    R, p = robot.fk(q)
+    results["timing_python"] = timing(robot, solver_list, found, R, p)
+
+    exe = microbench.find(bench)
+    if exe:
+        progress("timing: C++ microbenchmark")
+        times, context = microbench.run(exe, bench_repetitions, bench_min_time)
+        results["timing_cpp"] = {"executable": exe, "ns": times,
+                                 "context": {k: context.get(k) for k in (
+                                     "host_name", "num_cpus", "mhz_per_cpu",
+                                     "library_build_type", "date")}}
+    else:
+        results["timing_cpp"] = None
+    return results, raw

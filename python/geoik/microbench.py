@@ -1,0 +1,53 @@
+"""Runs the C++ microbenchmark (bench/geoik_bench, Google Benchmark) and reads its JSON."""
+
+import json
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+# Where scripts/setup.sh builds it, relative to the repository root (or the working directory).
+DEFAULT_PATHS = ("build/bench/bench/geoik_bench",)
+
+
+def find(path=None):
+    """The benchmark executable: `path`, else $GEOIK_BENCH, else the set-up script's build
+    folder under the working directory or the source tree. None if there is none."""
+    candidates = [path] if path else []
+    if os.environ.get("GEOIK_BENCH"):
+        candidates.append(os.environ["GEOIK_BENCH"])
+    roots = [Path.cwd(), Path(__file__).resolve().parents[2]]
+    candidates += [str(root / rel) for root in roots for rel in DEFAULT_PATHS]
+    for c in candidates:
+        if c and os.path.isfile(c) and os.access(c, os.X_OK):
+            return c
+    return None
+
+
+def run(exe, repetitions=5, min_time=0.2, pattern="."):
+    """Runs the benchmark; returns ({name: median ns per item}, context dict).
+
+    Per-item time is 1e9 / items_per_second (each benchmark sets items processed), and the
+    median is taken over `repetitions` runs of at least `min_time` seconds each.
+    """
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "bench.json")
+        subprocess.run([exe, f"--benchmark_repetitions={repetitions}",
+                        f"--benchmark_min_time={min_time}", f"--benchmark_filter={pattern}",
+                        "--benchmark_report_aggregates_only=true",
+                        f"--benchmark_out={out}", "--benchmark_out_format=json"],
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        with open(out) as f:
+            data = json.load(f)
+    return parse(data), data.get("context", {})
+
+
+def parse(data):
+    """{benchmark name: ns per item} from Google Benchmark JSON, medians when aggregated."""
+    times = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        name = b.get("run_name", b["name"])
+        times[name] = 1e9 / b["items_per_second"]
+    return times

@@ -1,0 +1,190 @@
+"""The evaluation's output: a Markdown report (also what the terminal shows) and PNG plots."""
+
+import json
+import os
+
+import numpy as np
+
+FLOOR = 1e-18  # errors of exactly 0 are drawn here on the log axes
+
+
+def _e(x, digits=2):
+    return "-" if x is None else f"{x:.{digits}e}"
+
+
+def _ns(x):
+    return "-" if x is None else f"{x:,.0f}"
+
+
+def _table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return lines
+
+
+def markdown(res, plots=()):
+    m = res["machine"]
+    out = [f"# geoik evaluation: {res['robot']}", "",
+           f"{res['n']:,} random joint vectors in [-pi, pi]^6 (seed {res['seed']}); "
+           f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, NumPy {m['numpy']}.",
+           "Solvers: " + ", ".join(f"{k} {v}" for k, v in res["solvers"].items()) + "."]
+    for name, why in res["missing_peers"].items():
+        out.append(f"Not compared: {name}, {why}.")
+    if res["mapping_error"]:
+        out.append("Frame mappings checked (peer forward kinematics against geoik's, 100 random "
+                   "q, largest entry difference): " + ", ".join(
+                       f"{k} {v:.1e}" for k, v in res["mapping_error"].items()) + ".")
+
+    out += ["", "## Forward kinematics against the seed's UR simulator (UR5e)", ""]
+    out += _table(["q (deg)", "geoik p (mm)", "simulator p (mm)"],
+                  [[s["q_deg"], np.round(s["p_mm"], 2).tolist(), s["simulator_mm"]]
+                   for s in res["simulator"]])
+
+    out += ["", "## The 8 solutions of the singular pose q = 0", "",
+            "Solution 4*b1 + 2*b5 + b3 (rad):", ""]
+    out += _table(["#", "q1", "q2", "q3", "q4", "q5", "q6", "flag"],
+                  [[i] + [f"{x:.4f}" for x in q] + ["least-squares" if ls else "exact"]
+                   for i, (q, ls) in enumerate(zip(res["zero_pose"]["Q"],
+                                                   res["zero_pose"]["is_ls"]))])
+
+    tol = res["tolerances"]
+    out += ["", "## Accuracy", "",
+            f"Joint error: norm of the wrapped difference to the closest solution (success: "
+            f"< {tol['success']:g} rad). Position and orientation error: every solution that "
+            f"claims to be exact, by geoik's forward kinematics. Wrong: claims exact but misses "
+            f"the pose by more than {tol['valid']:g}.", ""]
+    rows = []
+    for name, a in res["accuracy"].items():
+        rows.append([name, f"{a['success']:.2%}", f"{a['solutions_per_pose']:.2f}",
+                     _e(a["joint"]["median"]), _e(a["joint"]["p95"]), _e(a["joint"]["max"]),
+                     _e(a["position"]["median"]), _e(a["position"]["max"]),
+                     _e(a["orientation"]["median"]), _e(a["orientation"]["max"]),
+                     a["wrong"], a["nan"]])
+    header = ["solver", "success", "sol/pose", "joint med", "joint p95", "joint max",
+              "pos med (m)", "pos max", "ori med (rad)", "ori max", "wrong", "NaN"]
+    out += _table(header, rows)
+    out += ["", "geoik on every preset (same joint vectors):", ""]
+    out += _table(["robot"] + header[1:],
+                  [[name, f"{a['success']:.2%}", f"{a['solutions_per_pose']:.2f}",
+                    _e(a["joint"]["median"]), _e(a["joint"]["p95"]), _e(a["joint"]["max"]),
+                    _e(a["position"]["median"]), _e(a["position"]["max"]),
+                    _e(a["orientation"]["median"]), _e(a["orientation"]["max"]),
+                    a["wrong"], a["nan"]] for name, a in res["presets"].items()])
+
+    out += ["", "## Singular and unreachable poses", "",
+            f"Valid: some solution reproduces the pose within {tol['valid']:g} m and rad. "
+            f"Exact but flagged LS: flagged least-squares yet within {tol['exact']:g}. Beyond "
+            "the reach, no solution that keeps the orientation can come closer than the gap, so "
+            "best/gap >= 1 and 1 is the least-squares optimum.", ""]
+    rows = []
+    for set_name, by_solver in res["boundary"].items():
+        for name, b in by_solver.items():
+            if "gap" in b:
+                ratio = b["best_over_gap"]
+                extra = (f"{b['kept_orientation']} keep orientation, best/gap median "
+                         f"{ratio['median'] if ratio['median'] is None else round(ratio['median'], 4)}"
+                         f", max {ratio['max'] if ratio['max'] is None else round(ratio['max'], 3)}")
+            else:
+                extra = ""
+            rows.append([set_name, name, b["poses"], b["answered"], b["valid"],
+                         b["exact_flagged_ls"], b["wrong"], b["nan"], extra])
+    out += _table(["poses", "solver", "n", "answered", "valid", "exact but flagged LS",
+                   "wrong", "NaN", "least-squares answers"], rows)
+
+    out += ["", "## Timing (ns per pose, all solutions)", ""]
+    rows = []
+    cpp = res.get("timing_cpp")
+    if cpp:
+        for bench, ns in cpp["ns"].items():
+            rows.append([f"C++ {bench}", _ns(ns), "geoik_bench, median"])
+    else:
+        rows.append(["C++ microbenchmark", "-", "not built (see README)"])
+    for name, t in res["timing_python"].items():
+        rows.append([f"Python {name}, one pose per call", _ns(t["single"]), ""])
+        if "stacked" in t:
+            rows.append([f"Python {name}, stacked call", _ns(t["stacked"]),
+                         f"{res['n']:,} poses, 1 thread"])
+    out += _table(["what", "ns", "note"], rows)
+    if cpp:
+        ctx = cpp["context"]
+        out += ["", f"C++ figures from `{cpp['executable']}` (UR5e poses; {ctx.get('num_cpus')} "
+                f"CPUs at {ctx.get('mhz_per_cpu')} MHz, {ctx.get('library_build_type')} "
+                "Google Benchmark library)."]
+    for p in plots:
+        out += ["", f"![{p}]({p})"]
+    return "\n".join(out) + "\n"
+
+
+def _log_errors(x):
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    return np.log10(np.maximum(x, FLOOR))
+
+
+def plot_accuracy(raw, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=False)
+    bins = np.linspace(np.log10(FLOOR), 0, 73)
+    for ax, key, label in zip(axes, ("joint", "position", "orientation"),
+                              ("joint error (rad)", "position error (m)",
+                               "orientation error (rad)")):
+        for name, arrays in raw.items():
+            ax.hist(_log_errors(arrays[key]), bins=bins, histtype="step", label=name,
+                    linewidth=1.4)
+        ax.set_xlabel(f"log10 {label}")
+        ax.set_yscale("log")
+        ax.axvline(np.log10(np.finfo(float).eps), color="grey", linestyle=":", linewidth=1)
+    axes[0].set_ylabel("count")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("IK accuracy: closest solution (joint), every claimed-exact solution (pose); "
+                 f"zeros drawn at 1e{int(np.log10(FLOOR))}; dotted: machine epsilon", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_timing(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    labels, values = [], []
+    cpp = res.get("timing_cpp")
+    if cpp:
+        for bench, ns in cpp["ns"].items():
+            if bench.startswith("BM_ur_ik"):
+                labels.append(f"geoik C++ {bench[3:]}")
+                values.append(ns)
+    for name, t in res["timing_python"].items():
+        labels.append(f"{name} Python single")
+        values.append(t["single"])
+        if "stacked" in t:
+            labels.append(f"{name} Python stacked")
+            values.append(t["stacked"])
+    fig, ax = plt.subplots(figsize=(8, 0.4 * len(labels) + 1.2))
+    y = np.arange(len(labels))
+    ax.barh(y, values, color=["C0" if l.startswith("geoik") else "C7" for l in labels])
+    ax.set_yticks(y, labels, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.set_xlabel("ns per pose, all solutions (log scale)")
+    for yi, v in zip(y, values):
+        ax.text(v, yi, f" {v:,.0f}", va="center", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write(res, raw, out_dir):
+    """report.md, results.json, accuracy.png and timing.png in out_dir. Returns the paths."""
+    os.makedirs(out_dir, exist_ok=True)
+    plot_accuracy(raw, os.path.join(out_dir, "accuracy.png"))
+    plot_timing(res, os.path.join(out_dir, "timing.png"))
+    paths = {name: os.path.join(out_dir, name)
+             for name in ("report.md", "results.json", "accuracy.png", "timing.png")}
+    with open(paths["report.md"], "w") as f:
+        f.write(markdown(res, plots=("accuracy.png", "timing.png")))
+    with open(paths["results.json"], "w") as f:
+        json.dump(res, f, indent=1)
+    return paths

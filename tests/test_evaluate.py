@@ -1,0 +1,123 @@
+"""The evaluation: its pose sets are what they claim, the peer adapters map frames exactly,
+the benchmark JSON is read right, and `geoik evaluate` writes a report that parses."""
+
+import io
+import json
+
+import numpy as np
+import pytest
+
+import geoik
+from geoik import cli, microbench, peers, posesets
+from helpers import ALL_ROBOTS
+
+
+def _perp(x, h):
+    return x - np.outer(x @ h, h) if x.ndim == 2 else x - (x @ h) * h
+
+
+def _geometry(robot):
+    H, P = robot.kin.H, robot.kin.P
+    h2 = H[:, 1]
+    r_max = np.linalg.norm(_perp(P[:, 2], h2)) + np.linalg.norm(_perp(P[:, 3], h2))
+    rho = r_max + np.linalg.norm(_perp(P[:, 4], h2))
+    c = h2 @ (P[:, 2] + P[:, 3] + P[:, 4])
+    return r_max, np.hypot(rho, c)
+
+
+def _wrist_centres(robot, s):
+    return s.p - np.einsum("nij,j->ni", s.R @ robot.kin.R_6T.T, robot.kin.P[:, 6])
+
+
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_pose_sets_are_what_they_claim(name):
+    robot = geoik.robot(name)
+    H, P = robot.kin.H, robot.kin.P
+    h1, h2 = H[:, 0], H[:, 1]
+    rng = np.random.default_rng(7)
+    r_max, ball = _geometry(robot)
+
+    s = posesets.wrist(robot, 50, rng)
+    assert np.all(np.abs(np.sin(s.q[:, 4])) < 1e-15)
+
+    s = posesets.elbow(robot, 50, rng)
+    elbow = P[:, 2] + geoik.rot(h2, s.q[0, 2]) @ P[:, 3]
+    assert abs(np.linalg.norm(_perp(elbow, h2)) - r_max) < 1e-15
+
+    s = posesets.shoulder(robot, 50, rng)
+    w = _wrist_centres(robot, s) - P[:, 0]
+    for i in range(50):  # in the plane of axis 1 and axis 2 (turned by q1)
+        normal = np.cross(h1, geoik.rot(h1, s.q[i, 0]) @ h2)
+        assert abs(normal @ w[i]) < 1e-14
+
+    for gap in (1e-3, 0.1):
+        s = posesets.beyond(robot, 50, rng, gap)
+        assert s.q is None and s.gap == gap
+        out = np.linalg.norm(_wrist_centres(robot, s) - P[:, 0], axis=1) - ball
+        np.testing.assert_allclose(out, gap, atol=1e-14)
+
+
+def test_every_peer_is_installed_and_maps_exactly():
+    # The test extras install all three; a mapping checked to 1e-12 on every preset each has.
+    q = np.random.default_rng(3).uniform(-np.pi, np.pi, (50, 6))
+    for name in ALL_ROBOTS:
+        found, missing = peers.available(geoik.robot(name))
+        assert not missing, missing
+        for peer in found:
+            assert peer.mapping_error(q) < 1e-12, f"{peer.name} on {name}"
+            Q, _ = peer.ik(*geoik.robot(name).fk(q[0]))
+            assert Q.shape[1] == 6 and len(Q) >= 1
+
+
+def test_microbench_json_is_read_as_ns_per_item():
+    data = {"benchmarks": [
+        {"name": "BM_a<double>_mean", "run_name": "BM_a<double>", "run_type": "aggregate",
+         "aggregate_name": "mean", "items_per_second": 1e6},
+        {"name": "BM_a<double>_median", "run_name": "BM_a<double>", "run_type": "aggregate",
+         "aggregate_name": "median", "items_per_second": 4e8},
+        {"name": "BM_b<float>", "run_name": "BM_b<float>", "run_type": "iteration",
+         "items_per_second": 2e7}]}
+    assert microbench.parse(data) == {"BM_a<double>": 2.5, "BM_b<float>": 50.0}
+
+
+def test_progress_writes_one_line_per_stage_off_a_terminal():
+    stream = io.StringIO()
+    progress = cli.Progress(2, stream)
+    progress("first")
+    progress("second")
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 2 and lines[1].endswith("second") and "2/2" in lines[1]
+
+
+def test_evaluate_writes_report_and_plots(tmp_path, capsys):
+    assert microbench.find() is not None, "geoik_bench not built: run scripts/setup.sh"
+    assert cli.main(["evaluate", "--n", "200", "--out", str(tmp_path),
+                     "--bench-repetitions", "1", "--bench-min-time", "0.01"]) == 0
+    printed = capsys.readouterr().out
+    assert "## Accuracy" in printed and "| geoik | 100.00% | 8.00 |" in printed
+
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert set(res["solvers"]) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik"}
+    acc = res["accuracy"]["geoik"]
+    assert acc["success"] == 1.0 and acc["wrong"] == 0 and acc["nan"] == 0
+    assert acc["position"]["max"] < 1e-12 and acc["orientation"]["max"] < 1e-12
+    assert all(a["success"] == 1.0 for a in res["presets"].values())
+    for set_name, by_solver in res["boundary"].items():
+        ours = by_solver["geoik"]
+        assert ours["answered"] == ours["poses"] and ours["wrong"] == 0 and ours["nan"] == 0
+        if "gap" in ours:
+            for name, b in by_solver.items():  # no orientation-keeping answer beats the gap
+                if b["kept_orientation"]:
+                    assert b["best_over_gap"]["max"] >= b["best_over_gap"]["median"] >= 1 - 1e-9
+            assert ours["kept_orientation"] == ours["poses"]
+        else:
+            assert ours["valid"] == ours["poses"], set_name
+    assert set(res["timing_python"]) >= {"geoik", "EAIK", "ik-geo", "NumPy reference"}
+    assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
+
+    report = (tmp_path / "report.md").read_text()
+    assert report.count("![") == 2 and "## Singular and unreachable poses" in report
+    import matplotlib.image
+    for png in ("accuracy.png", "timing.png"):
+        image = matplotlib.image.imread(tmp_path / png)
+        assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400
