@@ -11,6 +11,7 @@ option(GEOIK_BUILD_TESTS "Build the C++ tests" ${GEOIK_TOP_LEVEL})
 option(GEOIK_BUILD_BENCH "Build the C++ microbenchmark (needs Google Benchmark)" OFF)
 option(GEOIK_BUILD_PYTHON "Build the pybind11 module geoik._core" ${SKBUILD})
 option(GEOIK_NATIVE "Compile tests, benchmark and module for this CPU (-march=native)" OFF)
+option(GEOIK_SANITIZE "Build the C++ tests with AddressSanitizer and UBSan" OFF)
 
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <geoik/geoik.hpp>
@@ -86,11 +88,20 @@ struct URSolver {
   Kinematics<double> kin;
 
   /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); the GIL is released for the loop.
-  py::tuple ik(const Array& R, const Array& p) const {
+  /// valid (N,) bool or None: poses with valid[i] false are not solved; their rows are NaN
+  /// and flagged least-squares. Outputs are allocated once, inputs are read in place.
+  py::tuple ik(const Array& R, const Array& p, const py::object& valid) const {
     require_shape(R, {-1, 3, 3}, "R");
     require_shape(p, {-1, 3}, "p");
     if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
     const py::ssize_t n = R.shape(0);
+    py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
+    if (!valid.is_none()) {
+      mask = valid.cast<py::array_t<bool, py::array::c_style | py::array::forcecast>>();
+      if (mask.ndim() != 1 || mask.shape(0) != n)
+        throw py::value_error("_core: valid must have shape (N,)");
+    }
+    const bool* ok = valid.is_none() ? nullptr : mask.data();
     Array Q({n, py::ssize_t(8), py::ssize_t(6)});
     py::array_t<bool> is_ls({n, py::ssize_t(8)});
     const double* R_in = R.data();
@@ -100,6 +111,11 @@ struct URSolver {
     {
       py::gil_scoped_release release;
       for (py::ssize_t i = 0; i < n; ++i) {
+        if (ok && !ok[i]) {
+          std::fill(Q_out + 48 * i, Q_out + 48 * (i + 1), std::nan(""));
+          std::fill(ls_out + 8 * i, ls_out + 8 * (i + 1), true);
+          continue;
+        }
         const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
         const auto sol = ur_ik(kin, R_0T, Vec3d(p_in + 3 * i));
         for (int j = 0; j < 8; ++j) {
@@ -112,6 +128,12 @@ struct URSolver {
   }
 };
 
+/// max |M^T M - I| of one matrix; NaN if an entry is not finite (maxCoeff may skip NaNs).
+double orthonormality_error(const Mat3d& M) {
+  if (!M.allFinite()) return std::nan("");
+  return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
+}
+
 /// The first of a stack of matrices (N, 3, 3) that is not a rotation: max |R^T R - I| above
 /// tol, or det <= 0. Returns (index or -1, its error, its determinant); one pass, no copies.
 py::tuple first_non_rotation(const Array& R, double tol) {
@@ -119,11 +141,25 @@ py::tuple first_non_rotation(const Array& R, double tol) {
   const double* data = R.data();
   for (py::ssize_t i = 0; i < R.shape(0); ++i) {
     const Mat3d M = Eigen::Map<const RowMat<3, 3>>(data + 9 * i);
-    const double err = (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
+    const double err = orthonormality_error(M);
     const double det = M.determinant();
     if (!(err <= tol) || !(det > 0)) return py::make_tuple(i, err, det);
   }
   return py::make_tuple(-1, 0.0, 1.0);
+}
+
+/// Per matrix of a stack (N, 3, 3): max |R^T R - I| and det, NaN where an entry is not finite.
+py::tuple rotation_errors(const Array& R) {
+  require_shape(R, {-1, 3, 3}, "R");
+  const py::ssize_t n = R.shape(0);
+  Array err(n), det(n);
+  const double* data = R.data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Mat3d M = Eigen::Map<const RowMat<3, 3>>(data + 9 * i);
+    err.mutable_data()[i] = orthonormality_error(M);
+    det.mutable_data()[i] = M.determinant();
+  }
+  return py::make_tuple(err, det);
 }
 
 }  // namespace
@@ -157,6 +193,7 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("h"), py::arg("p"), py::arg("k"), py::arg("d"));
 
   m.def("first_non_rotation", &first_non_rotation, py::arg("R"), py::arg("tol"));
+  m.def("rotation_errors", &rotation_errors, py::arg("R"));
 
   m.def("rot", [](const Array& k, double theta) {
     Array R({3, 3});
@@ -220,5 +257,5 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init([](const Array& H, const Array& P, const Array& R_6T) {
              return URSolver{kinematics(H, P, R_6T)};
            }), py::arg("H"), py::arg("P"), py::arg("R_6T"))
-      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"));
+      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none());
 }

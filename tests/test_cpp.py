@@ -1,5 +1,6 @@
-"""The C++ side: the core's own tests (float and double, no heap, NaN), and a consumer project
-that finds the installed CMake package and includes <geoik/geoik.hpp>."""
+"""The C++ side: the core's own tests (float and double, no heap, NaN), also under ASan and
+UBSan, and a consumer project that finds the installed CMake package and includes
+<geoik/geoik.hpp>."""
 
 import os
 import shutil
@@ -32,6 +33,15 @@ def installed(tmp_path_factory):
 def test_core_tests(installed):
     build, _ = installed
     out = run("ctest", "--test-dir", build, "--output-on-failure")
+    assert "100% tests passed" in out
+
+
+def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
+    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    run("cmake", "-S", ROOT, "-B", tmp_path, *generator, "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+        "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=OFF", "-DGEOIK_SANITIZE=ON")
+    run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2))
+    out = run("ctest", "--test-dir", tmp_path, "--output-on-failure")
     assert "100% tests passed" in out
 
 

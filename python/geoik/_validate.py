@@ -22,8 +22,9 @@ def _shape_text(shape):
     return "(" + ", ".join(str(n) for n in shape) + ("," if len(shape) == 1 else "") + ")"
 
 
-def stacked(x, name, trailing):
-    """Promotes x of shape trailing or (..., *trailing) to (N, *trailing).
+def stacked(x, name, trailing, finite=True):
+    """Promotes x of shape trailing or (..., *trailing) to (N, *trailing); with finite, every
+    entry must be finite.
 
     Returns (array (N, *trailing), leading shape); leading is () for a single input.
     """
@@ -33,7 +34,8 @@ def stacked(x, name, trailing):
         raise ValueError(f"Expected `{name}` to have shape {_shape_text(trailing)} or "
                          f"(N, {', '.join(map(str, trailing))}), got {a.shape}")
     leading = a.shape[:a.ndim - k]
-    check_finite(a, name)
+    if finite:
+        check_finite(a, name)
     return a.reshape((-1,) + tuple(trailing)), leading
 
 
@@ -75,3 +77,16 @@ def rotations(R, name):
         where = f"{name}[{i}]" if R.shape[0] > 1 else name
         raise ValueError(f"{where} is not a rotation matrix: max |R^T R - I| = {err:.3g} "
                          f"(tolerance {ROTATION_TOL:g}), det = {det:.6g}")
+
+
+def nearest_rotations(R, where=None):
+    """Each R (N, 3, 3) (or those selected by the bool mask `where`) replaced by the rotation
+    nearest it in the Frobenius norm, U V^T of its SVD. A matrix with det <= 0 is left as it is
+    (the rotation check then rejects it): projecting a reflection would hide the error."""
+    R = R.copy()
+    pick = np.linalg.det(R) > 0 if where is None else where & (np.linalg.det(
+        np.where(where[:, None, None], R, np.eye(3))) > 0)
+    if pick.any():
+        U, _, Vt = np.linalg.svd(R[pick])
+        R[pick] = U @ Vt
+    return R

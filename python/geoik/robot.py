@@ -17,29 +17,59 @@ class IKSolutions(NamedTuple):
     Solution 4*b1 + 2*b5 + b3 takes root b1 of q1, b5 of q5 and b3 of q3. A subproblem with
     only a least-squares root fills both of its branches with it, and those solutions have
     is_ls = True: they minimise the subproblem's residual but do not reach the pose.
+    With on_invalid="nan", an invalid pose's 8 rows are NaN and flagged; `valid` says which.
     """
     q: np.ndarray
     is_ls: np.ndarray
 
+    @property
+    def valid(self):
+        """(...) bool: False where the pose was invalid and not solved (on_invalid="nan")."""
+        return ~np.isnan(self.q[..., 0, 0])
 
-def _poses(args):
-    """(R, p) or (T,) -> R (N, 3, 3), p (N, 3), leading shape."""
+
+def _first(mask):
+    return int(np.argmin(mask))
+
+
+def _poses(args, on_invalid, project_rotation):
+    """(R, p) or (T,) -> R (N, 3, 3), p (N, 3), leading shape, and valid (N,) or None.
+
+    on_invalid="raise": the first bad pose raises ValueError. "nan": shapes must still be
+    right, but a pose with a non-finite entry, a T whose last row is not [0, 0, 0, 1], or an R
+    that is not a rotation is only marked invalid.
+    """
+    if on_invalid not in ("raise", "nan"):
+        raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
+    strict = on_invalid == "raise"
     if len(args) == 1:
-        T, leading = v.stacked(args[0], "T", (4, 4))
-        if np.any(np.abs(T[:, 3, :] - [0.0, 0.0, 0.0, 1.0]) > 0):
-            raise ValueError("`T` must be homogeneous: its last row must be [0, 0, 0, 1]")
+        T, leading = v.stacked(args[0], "T", (4, 4), finite=strict)
         R, p = np.ascontiguousarray(T[:, :3, :3]), np.ascontiguousarray(T[:, :3, 3])
-        v.rotations(R, "T[..., :3, :3]")
-        return R, p, leading
-    if len(args) != 2:
+        homogeneous = np.all(T[:, 3, :] == [0.0, 0.0, 0.0, 1.0], axis=1)
+        if strict and not homogeneous.all():
+            where = f"T[{_first(homogeneous)}]" if T.shape[0] > 1 else "T"
+            raise ValueError(f"`{where}` must be homogeneous: its last row must be [0, 0, 0, 1]")
+        R_name = "T[..., :3, :3]"
+    elif len(args) == 2:
+        R, leading_R = v.stacked(args[0], "R", (3, 3), finite=strict)
+        p, leading_p = v.stacked(args[1], "p", (3,), finite=strict)
+        if leading_R != leading_p:
+            raise ValueError(f"`R` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
+                             f"{p.shape[0]} of shape {leading_p}")
+        leading, homogeneous, R_name = leading_R, True, "R"
+    else:
         raise TypeError("ik takes (R, p) or a homogeneous transform T")
-    R, leading_R = v.stacked(args[0], "R", (3, 3))
-    p, leading_p = v.stacked(args[1], "p", (3,))
-    if leading_R != leading_p:
-        raise ValueError(f"`R` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
-                         f"{p.shape[0]} of shape {leading_p}")
-    v.rotations(R, "R")
-    return R, p, leading_R
+    if strict:
+        if project_rotation:
+            R = v.nearest_rotations(R)
+        v.rotations(R, R_name)
+        return R, p, leading, None
+    valid = (np.isfinite(R).all(axis=(1, 2)) & np.isfinite(p).all(axis=1)) & homogeneous
+    if project_rotation:
+        R = v.nearest_rotations(R, valid)
+    err, det = _core.rotation_errors(R)
+    valid &= (err <= v.ROTATION_TOL) & (det > 0)
+    return R, p, leading, None if valid.all() else valid
 
 
 class URRobot:
@@ -64,20 +94,27 @@ class URRobot:
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
 
-    def ik(self, *pose):
+    def ik(self, *pose, on_invalid="raise", project_rotation=False):
         """All 8 IK solutions of ik(R, p) or ik(T).
 
         R (3, 3) and p (3,) give q (8, 6) and is_ls (8,); stacks R (..., 3, 3), p (..., 3)
         give q (..., 8, 6), is_ls (..., 8); T is a (..., 4, 4) homogeneous transform. Poses
         are in the frames fk returns. Angles are wrapped to [-pi, pi]. Unreachable poses get
         least-squares solutions flagged in is_ls, not an error.
+
+        on_invalid: "raise" (default) raises ValueError at the first pose with a non-finite
+        entry or a matrix that is not a rotation within 1e-6; "nan" solves the others and
+        fills the bad poses' rows with NaN (flagged is_ls; result.valid is False there).
+        project_rotation: replace each R by its nearest rotation (in the Frobenius norm, by
+        SVD) before the check, for matrices that drifted from orthonormality; a matrix with
+        det <= 0 is still rejected.
         """
-        return _solve(self._solver, pose)
+        return _solve(self._solver, pose, on_invalid, project_rotation)
 
 
-def _solve(solver, pose):
-    R, p, leading = _poses(pose)
-    Q, is_ls = solver.ik(R, p)
+def _solve(solver, pose, on_invalid="raise", project_rotation=False):
+    R, p, leading, valid = _poses(pose, on_invalid, project_rotation)
+    Q, is_ls = solver.ik(R, p, valid)
     return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
 
 
@@ -105,15 +142,16 @@ def ur_dh(name):
     return _core.ur_model(name)[1]
 
 
-def ur_ik(kin, R, p):
+def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False):
     """All 8 IK solutions for kinematics already in UR form (h2 = h3 = h4, p_12 = p_56 = 0).
 
-    Same shapes and layout as URRobot.ik; use URRobot(kin) for kinematics in any other form.
+    Same shapes, layout and options as URRobot.ik; use URRobot(kin) for kinematics in any
+    other form.
     """
     if not _core.is_ur_form(kin.H, kin.P, kin.R_6T, UR_TOL, UR_TOL):
         raise ValueError("`kin` is not in UR form (h2 = h3 = h4, p_12 = p_56 = 0, axes 1-2 and "
                          "5-6 not parallel); use geoik.URRobot(kin), which converts it")
-    return _solve(_core.URSolver(kin.H, kin.P, kin.R_6T), (R, p))
+    return _solve(_core.URSolver(kin.H, kin.P, kin.R_6T), (R, p), on_invalid, project_rotation)
 
 
 __all__ = ["IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]

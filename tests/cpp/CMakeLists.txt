@@ -8,3 +8,10 @@ target_compile_definitions(geoik_test_core PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(geoik_test_core PRIVATE -UNDEBUG)
 target_compile_options(geoik_test_core PRIVATE -Wall -Wextra -Wdouble-promotion -Werror)
 add_test(NAME geoik_test_core COMMAND geoik_test_core)
+if(GEOIK_SANITIZE)
+  # Any report is an error: UBSan must not recover, so ctest sees a failing exit code.
+  set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  target_compile_options(geoik_test_core PRIVATE ${GEOIK_SANITIZE_FLAGS})
+  target_link_options(geoik_test_core PRIVATE ${GEOIK_SANITIZE_FLAGS})
+endif()
