@@ -82,11 +82,12 @@ def test_microbench_json_is_read_as_ns_per_item():
 
 def test_progress_writes_one_line_per_stage_off_a_terminal():
     stream = io.StringIO()
-    progress = cli.Progress(2, stream)
-    progress("first")
-    progress("second")
+    progress = cli.Progress(stream)
+    progress("first", 0, 2)
+    progress("second", 1, 2)
     lines = stream.getvalue().splitlines()
-    assert len(lines) == 2 and lines[1].endswith("second") and "2/2" in lines[1]
+    assert len(lines) == 2 and lines[1].endswith("second") and "1/2" in lines[1]
+    assert lines[1].startswith("[" + "#" * 12 + "." * 12 + "]")
 
 
 def test_evaluate_writes_report_and_plots(tmp_path, capsys):

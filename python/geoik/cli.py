@@ -15,15 +15,15 @@ from .robot import robots
 class Progress:
     """Stage-by-stage progress on stderr: a bar on a terminal, one line per stage elsewhere."""
 
-    def __init__(self, total, stream=sys.stderr):
-        self.total, self.done, self.stream, self.t0 = total, 0, stream, time.perf_counter()
+    def __init__(self, stream=sys.stderr):
+        self.stream, self.t0 = stream, time.perf_counter()
         self.tty = getattr(stream, "isatty", lambda: False)()
 
-    def __call__(self, stage):
-        self.done += 1
-        frac = min(self.done / self.total, 1.0)
-        bar = "#" * int(24 * frac) + "." * (24 - int(24 * frac))
-        text = f"[{bar}] {self.done}/{self.total} {time.perf_counter() - self.t0:5.1f} s  {stage}"
+    def __call__(self, stage, done, total):
+        """Stage `stage` starts, `done` of `total` being finished."""
+        filled = 24 * done // total
+        bar = "#" * filled + "." * (24 - filled)
+        text = f"[{bar}] {done}/{total} {time.perf_counter() - self.t0:5.1f} s  {stage}"
         if self.tty:
             self.stream.write("\r\x1b[K" + text)
         else:
@@ -65,8 +65,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     from . import evaluate, report  # after parsing, so --help stays fast
-    stages = 4 + len(evaluate.solvers(evaluate.preset(args.robot))[0]) + 5 + 1
-    progress = Progress(stages)
+    progress = Progress()
     results, raw = evaluate.evaluate(args.robot, args.n, args.seed, args.bench,
                                      args.bench_repetitions, args.bench_min_time, progress)
     progress.close()

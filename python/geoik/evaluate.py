@@ -170,20 +170,28 @@ def machine():
 
 
 def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
-             bench_min_time=0.2, progress=lambda stage: None):
-    """Runs the evaluation for the preset `name`. Returns (results dict, raw error arrays)."""
+             bench_min_time=0.2, progress=lambda stage, done, total: None):
+    """Runs the evaluation for the preset `name`. Returns (results dict, raw error arrays).
+
+    progress(stage, done, total) is called as each stage starts."""
     robot = preset(name)
+    solver_list, found, missing = solvers(robot)
+    total = len(solver_list) + 9  # seed checks, presets, 5 pose sets, Python and C++ timing
+    count = iter(range(total))
+
+    def stage(text):
+        progress(text, next(count), total)
+
     results = {"robot": name, "n": n, "seed": seed, "machine": machine(),
                "tolerances": {"success": SUCCESS_TOL, "valid": VALID_TOL, "exact": EXACT_TOL}}
 
-    progress("seed checks")
+    stage("seed checks")
     ur5e = preset("ur5e")
     results["simulator"] = [{"q_deg": q, "p_mm": (ur5e.fk(np.deg2rad(q))[1] * 1000).tolist(),
                              "simulator_mm": p_mm} for q, p_mm in SIMULATOR]
     Q0, ls0 = robot.ik(*robot.fk(np.zeros(6)))
     results["zero_pose"] = {"Q": Q0.tolist(), "is_ls": ls0.tolist()}
 
-    solver_list, found, missing = solvers(robot)
     results["solvers"] = {s.name: s.version for s in solver_list}
     results["missing_peers"] = missing
     q_mapping = np.random.default_rng(seed + 1).uniform(-np.pi, np.pi, (100, 6))
@@ -192,10 +200,10 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, 6))
     results["accuracy"], raw = {}, {}
     for s in solver_list:
-        progress(f"accuracy: {s.name}")
+        stage(f"accuracy: {s.name}")
         results["accuracy"][s.name], raw[s.name] = accuracy(robot, s, q)
 
-    progress("accuracy: every preset")
+    stage("accuracy: every preset")
     geoik_only = {}
     for other in robots():
         r = preset(other)
@@ -204,17 +212,17 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
 
     results["boundary"] = {}
     for s_set in posesets.standard_sets(robot, max(n // 10, 10), seed + 2):
-        progress(f"boundary: {s_set.name}")
+        stage(f"boundary: {s_set.name}")
         results["boundary"][s_set.name] = {s.name: boundary(robot, s, s_set)
                                            for s in solver_list}
 
-    progress("timing: Python")
+    stage("timing: Python")
     R, p = robot.fk(q)
     results["timing_python"] = timing(robot, solver_list, found, R, p)
 
     exe = microbench.find(bench)
+    stage("timing: C++ microbenchmark" if exe else "timing: C++ microbenchmark not built")
     if exe:
-        progress("timing: C++ microbenchmark")
         times, context = microbench.run(exe, bench_repetitions, bench_min_time)
         results["timing_cpp"] = {"executable": exe, "ns": times,
                                  "context": {k: context.get(k) for k in (

@@ -79,13 +79,12 @@ def markdown(res, plots=()):
     rows = []
     for set_name, by_solver in res["boundary"].items():
         for name, b in by_solver.items():
+            extra = ""
             if "gap" in b:
                 ratio = b["best_over_gap"]
-                extra = (f"{b['kept_orientation']} keep orientation, best/gap median "
-                         f"{ratio['median'] if ratio['median'] is None else round(ratio['median'], 4)}"
-                         f", max {ratio['max'] if ratio['max'] is None else round(ratio['max'], 3)}")
-            else:
-                extra = ""
+                extra = f"{b['kept_orientation']} keep orientation"
+                if ratio["median"] is not None:
+                    extra += f", best/gap median {ratio['median']:.4f}, max {ratio['max']:.3f}"
             rows.append([set_name, name, b["poses"], b["answered"], b["valid"],
                          b["exact_flagged_ls"], b["wrong"], b["nan"], extra])
     out += _table(["poses", "solver", "n", "answered", "valid", "exact but flagged LS",
