@@ -75,10 +75,23 @@ template <typename T> void BM_sp4(benchmark::State& state) {
 
 template <typename T> void BM_ur_ik(benchmark::State& state) {
   const auto& P = problems<T>();
+  const URSolver<T> solver(P.kin);  // built once per arm, as a user would
   int i = 0;
   for (auto _ : state) {
-    auto Q = ur_ik(P.kin, P.pose[i].R, P.pose[i].p);
+    auto Q = solver.solve(P.pose[i].R, P.pose[i].p);
     benchmark::DoNotOptimize(Q);
+    i = (i + 1) % kRing;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <typename T> void BM_ur_ik_branch(benchmark::State& state) {
+  const auto& P = problems<T>();
+  const URSolver<T> solver(P.kin);
+  int i = 0;
+  for (auto _ : state) {
+    auto q = solver.solve_branch(P.pose[i].R, P.pose[i].p, i % 8);  // every branch in turn
+    benchmark::DoNotOptimize(q);
     i = (i + 1) % kRing;
   }
   state.SetItemsProcessed(state.iterations());
@@ -108,5 +121,7 @@ BENCHMARK(BM_sp4<float>);
 BENCHMARK(BM_fwdkin<double>);
 BENCHMARK(BM_ur_ik<double>);
 BENCHMARK(BM_ur_ik<float>);
+BENCHMARK(BM_ur_ik_branch<double>);
+BENCHMARK(BM_ur_ik_branch<float>);
 
 BENCHMARK_MAIN();

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <geoik/geoik.hpp>
 
@@ -83,17 +85,55 @@ py::tuple fwdkin_batch(const Kinematics<double>& kin, const Array& q) {
   return py::make_tuple(R, p);
 }
 
-/// A UR-form arm ready to solve: holds its kinematics, solves stacks of poses.
-struct URSolver {
-  Kinematics<double> kin;
+/// max |M^T M - I| of one matrix; NaN if an entry is not finite (maxCoeff may skip NaNs).
+double orthonormality_error(const Mat3d& M) {
+  if (!M.allFinite()) return std::nan("");
+  return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
+}
+
+/// A UR-form arm ready to solve stacks of poses: holds its geoik::URSolver.
+struct StackSolver {
+  URSolver<double> solver;
+  double rotation_tol;
+
+  /// The one-pose fast path: R a float64 (3, 3) array and p a float64 (3,) array, both
+  /// finite, R a rotation within rotation_tol. Returns (Q (8, 6), is_ls (8,)), or None for
+  /// anything else, which the Python layer then checks and answers with a clear error.
+  py::object ik_one(const py::handle& R_in, const py::handle& p_in) const {
+    if (!py::isinstance<py::array>(R_in) || !py::isinstance<py::array>(p_in)) return py::none();
+    const auto R = py::reinterpret_borrow<py::array>(R_in);
+    const auto p = py::reinterpret_borrow<py::array>(p_in);
+    const auto f64 = py::dtype::of<double>();
+    if (!R.dtype().is(f64) || !p.dtype().is(f64) || R.ndim() != 2 || R.shape(0) != 3 ||
+        R.shape(1) != 3 || p.ndim() != 1 || p.shape(0) != 3)
+      return py::none();
+    Mat3d R_0T;
+    Vec3d p_0T;
+    for (int i = 0; i < 3; ++i) {
+      p_0T[i] = *static_cast<const double*>(p.data(i));
+      for (int j = 0; j < 3; ++j) R_0T(i, j) = *static_cast<const double*>(R.data(i, j));
+    }
+    if (!p_0T.allFinite() || !(orthonormality_error(R_0T) <= rotation_tol) ||
+        !(R_0T.determinant() > 0))
+      return py::none();
+    const auto sol = solver.solve(R_0T, p_0T);
+    Array Q({8, 6});
+    py::array_t<bool> is_ls(8);
+    for (int j = 0; j < 8; ++j) {
+      Eigen::Map<Vec6d>(Q.mutable_data() + 6 * j) = sol[j];
+      is_ls.mutable_data()[j] = sol.is_ls[j];
+    }
+    return py::make_tuple(Q, is_ls);
+  }
 
   /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); the GIL is released for the loop.
   /// valid (N,) bool or None: poses with valid[i] false are not solved; their rows are NaN
   /// and flagged least-squares. Outputs are allocated once, inputs are read in place.
-  py::tuple ik(const Array& R, const Array& p, const py::object& valid) const {
+  py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads) const {
     require_shape(R, {-1, 3, 3}, "R");
     require_shape(p, {-1, 3}, "p");
     if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
+    if (threads < 1) throw py::value_error("_core: threads must be at least 1");
     const py::ssize_t n = R.shape(0);
     py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
     if (!valid.is_none()) {
@@ -108,31 +148,35 @@ struct URSolver {
     const double* p_in = p.data();
     double* Q_out = Q.mutable_data();
     bool* ls_out = is_ls.mutable_data();
-    {
-      py::gil_scoped_release release;
-      for (py::ssize_t i = 0; i < n; ++i) {
+    // Poses [begin, end): each thread writes only its own rows of the outputs.
+    const auto solve_range = [&](py::ssize_t begin, py::ssize_t end) {
+      for (py::ssize_t i = begin; i < end; ++i) {
         if (ok && !ok[i]) {
           std::fill(Q_out + 48 * i, Q_out + 48 * (i + 1), std::nan(""));
           std::fill(ls_out + 8 * i, ls_out + 8 * (i + 1), true);
           continue;
         }
         const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
-        const auto sol = ur_ik(kin, R_0T, Vec3d(p_in + 3 * i));
+        const auto sol = solver.solve(R_0T, Vec3d(p_in + 3 * i));
         for (int j = 0; j < 8; ++j) {
           Eigen::Map<Vec6d>(Q_out + 48 * i + 6 * j) = sol[j];
           ls_out[8 * i + j] = sol.is_ls[j];
         }
       }
+    };
+    {
+      py::gil_scoped_release release;
+      // A thread costs tens of microseconds to start: give each at least 4096 poses.
+      const py::ssize_t k = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n / 4096));
+      std::vector<std::thread> pool;
+      for (py::ssize_t t = 1; t < k; ++t)
+        pool.emplace_back(solve_range, n * t / k, n * (t + 1) / k);
+      solve_range(0, n / k);
+      for (auto& th : pool) th.join();
     }
     return py::make_tuple(Q, is_ls);
   }
 };
-
-/// max |M^T M - I| of one matrix; NaN if an entry is not finite (maxCoeff may skip NaNs).
-double orthonormality_error(const Mat3d& M) {
-  if (!M.allFinite()) return std::nan("");
-  return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
-}
 
 /// The first of a stack of matrices (N, 3, 3) that is not a rotation: max |R^T R - I| above
 /// tol, or det <= 0. Returns (index or -1, its error, its determinant); one pass, no copies.
@@ -253,9 +297,11 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(to_numpy(robots::ur_kin<double>(*dh)), lengths);
   }, py::arg("name"));
 
-  py::class_<URSolver>(m, "URSolver")
-      .def(py::init([](const Array& H, const Array& P, const Array& R_6T) {
-             return URSolver{kinematics(H, P, R_6T)};
-           }), py::arg("H"), py::arg("P"), py::arg("R_6T"))
-      .def("ik", &URSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none());
+  py::class_<StackSolver>(m, "URSolver")
+      .def(py::init([](const Array& H, const Array& P, const Array& R_6T, double rotation_tol) {
+             return StackSolver{URSolver<double>(kinematics(H, P, R_6T)), rotation_tol};
+           }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("rotation_tol"))
+      .def("ik_one", &StackSolver::ik_one, py::arg("R"), py::arg("p"))
+      .def("ik", &StackSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
+           py::arg("threads") = 1);
 }

@@ -19,10 +19,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 fi
 
+# Built from source for this machine: -march=native unless GEOIK_NATIVE=OFF (a wheel for
+# other machines is built without it, the pyproject default).
+export GEOIK_NATIVE="${GEOIK_NATIVE:-ON}"
+
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q ".[test]"
 
 cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DGEOIK_BUILD_BENCH=ON \
-  -DGEOIK_INSTALL=OFF >/dev/null
+  -DGEOIK_INSTALL=OFF -DGEOIK_NATIVE="$GEOIK_NATIVE" >/dev/null
 cmake --build build/bench --target geoik_bench -j 2 >/dev/null

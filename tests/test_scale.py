@@ -45,3 +45,26 @@ def test_threads_give_the_serial_results():
     for mine, theirs in zip(results, serial):
         np.testing.assert_array_equal(mine.q, theirs.q)
         np.testing.assert_array_equal(mine.is_ls, theirs.is_ls)
+
+
+def test_threads_argument_splits_a_stack_without_changing_it():
+    R, p = ROBOT.fk(np.random.default_rng(14).uniform(-np.pi, np.pi, (20_000, 6)))
+    one = ROBOT.ik(R, p, threads=1)
+    for threads in (2, 3, None):
+        sol = ROBOT.ik(R, p, threads=threads)
+        np.testing.assert_array_equal(sol.q, one.q)
+        np.testing.assert_array_equal(sol.is_ls, one.is_ls)
+
+
+def test_one_pose_fast_path_is_the_stack_path():
+    # A float64 (3, 3), (3,) pose is solved without the NumPy checks; same answer, and
+    # anything it declines (bad values, other dtypes, views) still gets the full treatment.
+    R, p = ROBOT.fk(np.random.default_rng(15).uniform(-np.pi, np.pi, (200, 6)))
+    for i in range(200):
+        single = ROBOT.ik(R[i], p[i])
+        stacked = ROBOT.ik(R[i:i + 1], p[i:i + 1])
+        np.testing.assert_array_equal(single.q, stacked.q[0])
+        np.testing.assert_array_equal(single.is_ls, stacked.is_ls[0])
+    wide = np.zeros((3, 6))
+    wide[:, ::2] = R[0]
+    np.testing.assert_array_equal(ROBOT.ik(wide[:, ::2], p[0]).q, ROBOT.ik(R[0], p[0]).q)

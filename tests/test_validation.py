@@ -52,6 +52,10 @@ T_OK = np.block([[R_OK, P_OK[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
     (lambda: geoik.Kinematics(2 * ROBOT.kin.H, ROBOT.kin.P), ValueError,
      r"`H\[:, 0\]` must be a unit vector, but its norm is 2"),
     (lambda: geoik.Kinematics(ROBOT.kin.H, ROBOT.kin.P * np.nan), ValueError, r"`P` must be finite"),
+    (lambda: ROBOT.ik(R_OK, P_OK, threads=0), ValueError, r"`threads` must be a positive"),
+    (lambda: ROBOT.ik(R_OK, P_OK, threads=1.5), ValueError, r"`threads` must be a positive"),
+    (lambda: ROBOT.ik(R_OK * 1.1, np.array(P_OK)), ValueError, r"R is not a rotation matrix"),
+    (lambda: ROBOT.ik(R_OK, np.array([np.nan, 0.0, 0.0])), ValueError, r"`p` must be finite"),
     (lambda: ROBOT.fk(np.zeros((4, 7))), ValueError, r"Expected `q` to have shape \(6,\) or \(N, 6\)"),
 ])
 def test_bad_input(call, error, message):

@@ -138,14 +138,18 @@ def _per_pose_ns(fn, count, repeat):
 
 
 def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
-    """Python ns per pose: one pose per call, geoik's stacked call, EAIK's batched call, and
-    the NumPy reference."""
+    """Python ns per pose: one pose per call, geoik's stacked call (one thread and all
+    cores), EAIK's batched call (one thread), and the NumPy reference."""
     m = min(m_single, len(p))
     out = {}
     for s in solver_list:
         out[s.name] = {"single": _per_pose_ns(
             lambda: [s.solve_one(R[i], p[i]) for i in range(m)], m, repeat)}
-    out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p), len(p), repeat)
+    out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p, threads=1), len(p), repeat)
+    cores = os.cpu_count() or 1
+    if cores > 1:
+        out["geoik"][f"stacked, {cores} threads"] = _per_pose_ns(
+            lambda: robot.ik(R, p, threads=cores), len(p), repeat)
     for peer in found:
         if isinstance(peer, peers.EAIK):
             out[peer.name]["stacked"] = _per_pose_ns(lambda: peer.ik_batch(R, p, 1), len(p),

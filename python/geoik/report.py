@@ -100,9 +100,11 @@ def markdown(res, plots=()):
         rows.append(["C++ microbenchmark", "-", "not built (see README)"])
     for name, t in res["timing_python"].items():
         rows.append([f"Python {name}, one pose per call", _ns(t["single"]), ""])
-        if "stacked" in t:
-            rows.append([f"Python {name}, stacked call", _ns(t["stacked"]),
-                         f"{res['n']:,} poses, 1 thread"])
+        for key, ns in t.items():
+            if key.startswith("stacked"):
+                threads = key.partition(", ")[2] or "1 thread"
+                rows.append([f"Python {name}, stacked call", _ns(ns),
+                             f"{res['n']:,} poses, {threads}"])
     out += _table(["what", "ns", "note"], rows)
     if cpp:
         ctx = cpp["context"]
@@ -158,9 +160,10 @@ def plot_timing(res, path):
     for name, t in res["timing_python"].items():
         labels.append(f"{name} Python single")
         values.append(t["single"])
-        if "stacked" in t:
-            labels.append(f"{name} Python stacked")
-            values.append(t["stacked"])
+        for key, ns in t.items():
+            if key.startswith("stacked"):
+                labels.append(f"{name} Python {key}")
+                values.append(ns)
     fig, ax = plt.subplots(figsize=(8, 0.4 * len(labels) + 1.2))
     y = np.arange(len(labels))
     ax.barh(y, values, color=["C0" if l.startswith("geoik") else "C7" for l in labels])

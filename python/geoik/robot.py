@@ -1,5 +1,6 @@
 """UR-style arms: the presets, the structure check, and all-solution inverse kinematics."""
 
+import os
 from typing import NamedTuple
 
 import numpy as np
@@ -28,6 +29,9 @@ class IKSolutions(NamedTuple):
         return ~np.isnan(self.q[..., 0, 0])
 
 
+_new_tuple = tuple.__new__
+
+
 def _first(mask):
     return int(np.argmin(mask))
 
@@ -39,7 +43,7 @@ def _poses(args, on_invalid, project_rotation):
     right, but a pose with a non-finite entry, a T whose last row is not [0, 0, 0, 1], or an R
     that is not a rotation is only marked invalid.
     """
-    if on_invalid not in ("raise", "nan"):
+    if on_invalid not in ("raise", "nan"):  # also checked by URRobot.ik, for ur_ik's sake
         raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
     strict = on_invalid == "raise"
     if len(args) == 1:
@@ -85,7 +89,7 @@ class URRobot:
             raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
         self.kin = Kinematics(*_core.to_ur_form(kin.H, kin.P, kin.R_6T, tol, tol))
         self.name = name
-        self._solver = _core.URSolver(self.kin.H, self.kin.P, self.kin.R_6T)
+        self._solver = _core.URSolver(self.kin.H, self.kin.P, self.kin.R_6T, v.ROTATION_TOL)
 
     def __repr__(self):
         return f"URRobot({self.name!r})" if self.name else f"URRobot({self.kin!r})"
@@ -94,7 +98,7 @@ class URRobot:
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
 
-    def ik(self, *pose, on_invalid="raise", project_rotation=False):
+    def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None):
         """All 8 IK solutions of ik(R, p) or ik(T).
 
         R (3, 3) and p (3,) give q (8, 6) and is_ls (8,); stacks R (..., 3, 3), p (..., 3)
@@ -108,13 +112,31 @@ class URRobot:
         project_rotation: replace each R by its nearest rotation (in the Frobenius norm, by
         SVD) before the check, for matrices that drifted from orthonormality; a matrix with
         det <= 0 is still rejected.
+        threads: threads for a stack (default: all cores); each gets at least 4096 poses, so
+        small stacks run on one. The GIL is released while solving.
         """
-        return _solve(self._solver, pose, on_invalid, project_rotation)
+        if on_invalid not in ("raise", "nan"):
+            raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
+        if threads is not None:
+            threads = _threads(threads)
+        if len(pose) == 2 and not project_rotation:  # one valid float64 pose: all in C++
+            fast = self._solver.ik_one(*pose)
+            if fast is not None:
+                return _new_tuple(IKSolutions, fast)  # IKSolutions(*fast), 100 ns sooner
+        return _solve(self._solver, pose, on_invalid, project_rotation, threads)
 
 
-def _solve(solver, pose, on_invalid="raise", project_rotation=False):
+def _threads(threads):
+    if threads is None:
+        return os.cpu_count() or 1
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ValueError(f"`threads` must be a positive integer or None, got {threads!r}")
+    return int(threads)
+
+
+def _solve(solver, pose, on_invalid="raise", project_rotation=False, threads=None):
     R, p, leading, valid = _poses(pose, on_invalid, project_rotation)
-    Q, is_ls = solver.ik(R, p, valid)
+    Q, is_ls = solver.ik(R, p, valid, _threads(threads))
     return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
 
 
@@ -142,7 +164,7 @@ def ur_dh(name):
     return _core.ur_model(name)[1]
 
 
-def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False):
+def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):
     """All 8 IK solutions for kinematics already in UR form (h2 = h3 = h4, p_12 = p_56 = 0).
 
     Same shapes, layout and options as URRobot.ik; use URRobot(kin) for kinematics in any
@@ -151,7 +173,8 @@ def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False):
     if not _core.is_ur_form(kin.H, kin.P, kin.R_6T, UR_TOL, UR_TOL):
         raise ValueError("`kin` is not in UR form (h2 = h3 = h4, p_12 = p_56 = 0, axes 1-2 and "
                          "5-6 not parallel); use geoik.URRobot(kin), which converts it")
-    return _solve(_core.URSolver(kin.H, kin.P, kin.R_6T), (R, p), on_invalid, project_rotation)
+    solver = _core.URSolver(kin.H, kin.P, kin.R_6T, v.ROTATION_TOL)
+    return _solve(solver, (R, p), on_invalid, project_rotation, threads)
 
 
 __all__ = ["IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]

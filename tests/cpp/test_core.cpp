@@ -1,6 +1,8 @@
 // C++ tests of the geoik core, in float and double: exits non-zero on the first failure.
 #include <geoik/geoik.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -24,10 +26,16 @@ template Pose<float> fwdkin(const Kinematics<float>&, const Vec6f&);
 template Pose<double> fwdkin(const Kinematics<double>&, const Vec6d&);
 template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, const Vec3f&);
 template SolutionSet<Vec6d, 8> ur_ik(const Kinematics<double>&, const Mat3d&, const Vec3d&);
+template class URSolver<float>;
+template class URSolver<double>;
 template Kinematics<float> to_ur_form(const Kinematics<float>&, float, float);
 template Kinematics<double> to_ur_form(const Kinematics<double>&, double, double);
 template Kinematics<float> dh_to_kin(const Vec6f&, const Vec6f&, const Vec6f&, const Vec6f&);
 template Kinematics<double> dh_to_kin(const Vec6d&, const Vec6d&, const Vec6d&, const Vec6d&);
+template Eigen::Array<float, 32, 1> atan2_array(const Eigen::Array<float, 32, 1>&,
+                                                const Eigen::Array<float, 32, 1>&);
+template Eigen::Array<double, 32, 1> atan2_array(const Eigen::Array<double, 32, 1>&,
+                                                 const Eigen::Array<double, 32, 1>&);
 }  // namespace geoik
 
 using namespace geoik;
@@ -106,15 +114,79 @@ template <typename T> void test_round_trips(double joint_tol, double pose_tol, i
   }
 }
 
-// The seed's singular pose q = 0 (UR5e): all 8 solutions, q = 0 among the exact ones.
-template <typename T> void test_zero_pose() {
+// The single-branch solve gives each solution of the full solve, bit for bit.
+template <typename T> void test_branches() {
+  const Kinematics<T> kin = robots::ur10e<T>();
+  const URSolver<T> solver(kin);
+  std::mt19937 rng(23);
+  for (int c = 0; c < 500; ++c) {
+    const Pose<T> X = fwdkin(kin, random_q<T>(rng));
+    const Vec3<T> p = c % 5 == 0 ? Vec3<T>(T(3) * X.p) : X.p;  // some out of reach
+    const auto Q = solver.solve(X.R, p);
+    for (int b = 0; b < 8; ++b) {
+      const auto one = solver.solve_branch(X.R, p, b);
+      CHECK(one.first == Q[b] && one.second == Q.is_ls[b], "case %d branch %d differs", c, b);
+    }
+  }
+}
+
+// The seed's singular pose q = 0 (UR5e): all 8 solutions, q = 0 among the exact ones. The
+// elbow is at its fold there, where q3 moves as the square root of the rounding in the pose:
+// 3e-8 rad in double, 7e-4 in float (sqrt of each epsilon, times the arm's lengths).
+template <typename T> void test_zero_pose(double joint_tol, double pose_tol) {
   const Kinematics<T> kin = robots::ur5e<T>();
   const Pose<T> X = fwdkin(kin, Vec6<T>(Vec6<T>::Zero()));
   const auto Q = ur_ik(kin, X.R, X.p);
   double best = 1e9;
   for (int i = 0; i < 8; ++i)
-    if (!Q.is_ls[i]) best = std::min(best, double(Q[i].cwiseAbs().maxCoeff()));
-  CHECK(best <= 1e-6, "q = 0 missed by %g rad", best);
+    if (!Q.is_ls[i]) {
+      best = std::min(best, double(Q[i].cwiseAbs().maxCoeff()));
+      CHECK(pose_error(fwdkin(kin, Q[i]), X) <= pose_tol, "q = 0 solution %d: pose error %g",
+            i, pose_error(fwdkin(kin, Q[i]), X));
+    }
+  CHECK(best <= joint_tol, "q = 0 missed by %g rad", best);
+}
+
+// atan2_array over the whole plane: its error against long double atan2 in ulp of the result,
+// for 2^20 inputs of every magnitude and sign, and near the octant and reduction boundaries
+// (|y| = |x|, |y| = tan(pi/8) |x|); then the special values it documents.
+template <typename T> void test_atan2(double max_ulp) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), E(-30.0, 30.0);
+  using A = Eigen::Array<T, 32, 1>;
+  double worst = 0;
+  for (int batch = 0; batch < (1 << 15); ++batch) {
+    A y, x;
+    for (int j = 0; j < 32; ++j) {
+      double yy = U(rng), xx = U(rng);
+      switch ((batch + j) % 4) {
+        case 1: yy *= std::pow(10.0, E(rng)), xx *= std::pow(10.0, E(rng)); break;
+        case 2: xx = (j % 2 ? 1 : -1) * yy * (1 + 1e-7 * U(rng)); break;
+        case 3: xx = yy / (0.41421356237309505 * (1 + 1e-6 * U(rng))); break;
+      }
+      y[j] = T(yy), x[j] = T(xx);
+    }
+    const A a = atan2_array(y, x);
+    for (int j = 0; j < 32; ++j) {
+      const long double ref = std::atan2(static_cast<long double>(y[j]),
+                                         static_cast<long double>(x[j]));
+      const T r = T(ref);
+      const double ulp = double(std::nextafter(std::abs(r), std::numeric_limits<T>::max()) -
+                                std::abs(r));
+      worst = std::max(worst, double(std::abs(static_cast<long double>(a[j]) - ref)) / ulp);
+    }
+  }
+  CHECK(worst <= max_ulp, "atan2_array max error %.3f ulp", worst);
+  std::printf("atan2_array<%s>: max error %.2f ulp\n", sizeof(T) == 8 ? "double" : "float",
+              worst);
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  A y = A::Constant(T(1)), x = A::Constant(T(1));
+  y[0] = nan, x[1] = nan, y[2] = 0, x[2] = 0, y[3] = 0, x[3] = -1, y[4] = -1, x[4] = 0;
+  const A a = atan2_array(y, x);
+  CHECK(std::isnan(a[0]) && std::isnan(a[1]), "NaN in must give NaN: %g %g", double(a[0]),
+        double(a[1]));
+  CHECK(a[2] == T(0) && a[3] == pi<T>() && a[4] == -pi<T>() / 2, "special values %g %g %g",
+        double(a[2]), double(a[3]), double(a[4]));
 }
 
 // NaN in gives NaN out, never a number passed off as an answer.
@@ -149,10 +221,14 @@ int main() {
   test_no_malloc<double>();
   test_round_trips<double>(1e-6, 1e-12, 2000);
   test_round_trips<float>(2e-2, 1e-4, 2000);
-  test_zero_pose<double>();
-  test_zero_pose<float>();
+  test_zero_pose<double>(1e-6, 1e-14);
+  test_zero_pose<float>(5e-3, 1e-5);
   test_nan<double>();
   test_nan<float>();
+  test_branches<double>();
+  test_branches<float>();
+  test_atan2<double>(3.0);
+  test_atan2<float>(3.0);
   test_presets_match_dh<double>(1e-14);
   test_presets_match_dh<float>(1e-5);
   std::printf("%d passed, %d failed\n", passes, failures);

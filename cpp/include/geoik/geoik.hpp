@@ -4,6 +4,8 @@
 #include "geoik/types.hpp"
 #include "geoik/solution_set.hpp"
 #include "geoik/rot.hpp"
+#include "geoik/cos_sin.hpp"
+#include "geoik/atan2.hpp"
 #include "geoik/sp1.hpp"
 #include "geoik/sp2.hpp"
 #include "geoik/sp3.hpp"

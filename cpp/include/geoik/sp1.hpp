@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "geoik/cos_sin.hpp"
 #include "geoik/types.hpp"
 
 namespace geoik {
@@ -22,6 +23,13 @@ template <typename T> T sp1_angle(const Vec3<T>& p1, const Vec3<T>& p2, const Ve
   using std::atan2;
   const Vec3<T> kxp1 = k.cross(p1);
   return atan2(kxp1.dot(p2), -k.cross(kxp1).dot(p2));
+}
+
+/// sp1_angle as a (cos, sin) pair.
+template <typename T>
+CosSin<T> sp1_pair(const Vec3<T>& p1, const Vec3<T>& p2, const Vec3<T>& k) {
+  const Vec3<T> kxp1 = k.cross(p1);
+  return CosSin<T>::from_xy(-k.cross(kxp1).dot(p2), kxp1.dot(p2));
 }
 
 }  // namespace detail
