@@ -4,6 +4,7 @@
 
 #include <array>
 #include <random>
+#include <vector>
 
 #include <geoik/geoik.hpp>
 
@@ -85,6 +86,45 @@ template <typename T> void BM_ur_ik(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The SIMD stack solver on the whole ring of poses per iteration: time per pose, all 8.
+template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
+  const auto& P = problems<T>();
+  const URStackSolver<T> solver(P.kin);
+  std::vector<T> R(9 * kRing), p(3 * kRing), Q(48 * kRing);
+  std::vector<char> is_ls(8 * kRing);
+  for (int i = 0; i < kRing; ++i) {
+    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = P.pose[i].R;
+    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = P.pose[i].p;
+  }
+  for (auto _ : state) {
+    solver.solve(kRing, R.data(), p.data(), Q.data(), reinterpret_cast<bool*>(is_ls.data()));
+    benchmark::DoNotOptimize(Q.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kRing);
+}
+
+// One branch of every pose of the ring, in SIMD lanes: time per pose.
+template <typename T> void BM_ur_ik_branch_stack(benchmark::State& state) {
+  const auto& P = problems<T>();
+  const URStackSolver<T> solver(P.kin);
+  std::vector<T> R(9 * kRing), p(3 * kRing), Q(6 * kRing);
+  std::vector<char> is_ls(kRing);
+  for (int i = 0; i < kRing; ++i) {
+    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = P.pose[i].R;
+    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = P.pose[i].p;
+  }
+  int branch = 0;
+  for (auto _ : state) {
+    solver.solve_branch(kRing, R.data(), p.data(), branch, Q.data(),
+                        reinterpret_cast<bool*>(is_ls.data()));
+    benchmark::DoNotOptimize(Q.data());
+    benchmark::ClobberMemory();
+    branch = (branch + 1) % 8;
+  }
+  state.SetItemsProcessed(state.iterations() * kRing);
+}
+
 template <typename T> void BM_ur_ik_branch(benchmark::State& state) {
   const auto& P = problems<T>();
   const URSolver<T> solver(P.kin);
@@ -121,7 +161,11 @@ BENCHMARK(BM_sp4<float>);
 BENCHMARK(BM_fwdkin<double>);
 BENCHMARK(BM_ur_ik<double>);
 BENCHMARK(BM_ur_ik<float>);
+BENCHMARK(BM_ur_ik_stack<double>);
+BENCHMARK(BM_ur_ik_stack<float>);
 BENCHMARK(BM_ur_ik_branch<double>);
 BENCHMARK(BM_ur_ik_branch<float>);
+BENCHMARK(BM_ur_ik_branch_stack<double>);
+BENCHMARK(BM_ur_ik_branch_stack<float>);
 
 BENCHMARK_MAIN();

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -91,15 +92,16 @@ double orthonormality_error(const Mat3d& M) {
   return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
 }
 
-/// A UR-form arm ready to solve stacks of poses: holds its geoik::URSolver.
+/// A UR-form arm ready to solve stacks of poses: holds its geoik::URStackSolver.
 struct StackSolver {
-  URSolver<double> solver;
+  URStackSolver<double> stack;
   double rotation_tol;
 
   /// The one-pose fast path: R a float64 (3, 3) array and p a float64 (3,) array, both
-  /// finite, R a rotation within rotation_tol. Returns (Q (8, 6), is_ls (8,)), or None for
-  /// anything else, which the Python layer then checks and answers with a clear error.
-  py::object ik_one(const py::handle& R_in, const py::handle& p_in) const {
+  /// finite, R a rotation within rotation_tol. Returns (Q (8, 6), is_ls (8,)), or for a
+  /// branch in [0, 8) that solution alone, (q (6,), is_ls); None for anything else, which the
+  /// Python layer then checks and answers with a clear error.
+  py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
     if (!py::isinstance<py::array>(R_in) || !py::isinstance<py::array>(p_in)) return py::none();
     const auto R = py::reinterpret_borrow<py::array>(R_in);
     const auto p = py::reinterpret_borrow<py::array>(p_in);
@@ -116,7 +118,13 @@ struct StackSolver {
     if (!p_0T.allFinite() || !(orthonormality_error(R_0T) <= rotation_tol) ||
         !(R_0T.determinant() > 0))
       return py::none();
-    const auto sol = solver.solve(R_0T, p_0T);
+    if (branch >= 0) {
+      const auto one = stack.scalar().solve_branch(R_0T, p_0T, branch);
+      Array q(6);
+      Eigen::Map<Vec6d>(q.mutable_data()) = one.first;
+      return py::make_tuple(q, py::bool_(one.second));
+    }
+    const auto sol = stack.scalar().solve(R_0T, p_0T);
     Array Q({8, 6});
     py::array_t<bool> is_ls(8);
     for (int j = 0; j < 8; ++j) {
@@ -126,10 +134,12 @@ struct StackSolver {
     return py::make_tuple(Q, is_ls);
   }
 
-  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); the GIL is released for the loop.
+  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); for a branch in [0, 8) only that
+  /// solution, Q (N, 6), is_ls (N,). The GIL is released while solving.
   /// valid (N,) bool or None: poses with valid[i] false are not solved; their rows are NaN
   /// and flagged least-squares. Outputs are allocated once, inputs are read in place.
-  py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads) const {
+  py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
+               int branch) const {
     require_shape(R, {-1, 3, 3}, "R");
     require_shape(p, {-1, 3}, "p");
     if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
@@ -141,37 +151,61 @@ struct StackSolver {
       if (mask.ndim() != 1 || mask.shape(0) != n)
         throw py::value_error("_core: valid must have shape (N,)");
     }
+    if (branch > 7) throw py::value_error("_core: branch must be in [0, 8)");
     const bool* ok = valid.is_none() ? nullptr : mask.data();
-    Array Q({n, py::ssize_t(8), py::ssize_t(6)});
-    py::array_t<bool> is_ls({n, py::ssize_t(8)});
+    const int rows = branch < 0 ? 8 : 1;  // solutions per pose
+    Array Q = branch < 0 ? Array({n, py::ssize_t(8), py::ssize_t(6)}) : Array({n, py::ssize_t(6)});
+    py::array_t<bool> is_ls = branch < 0 ? py::array_t<bool>({n, py::ssize_t(8)})
+                                         : py::array_t<bool>(n);
     const double* R_in = R.data();
     const double* p_in = p.data();
     double* Q_out = Q.mutable_data();
     bool* ls_out = is_ls.mutable_data();
-    // Poses [begin, end): each thread writes only its own rows of the outputs.
+    // Poses [begin, end), begin a multiple of the SIMD width W: each thread writes only its
+    // own rows. Every pose goes through the same path (SIMD block i / W, or the scalar tail
+    // of the last block) whatever the thread count and the invalid poses around it, so
+    // results do not depend on either: an invalid pose is replaced by the identity in a copy
+    // of its block, and its rows are then overwritten with NaN, flagged least-squares.
+    constexpr int W = URStackSolver<double>::W;
     const auto solve_range = [&](py::ssize_t begin, py::ssize_t end) {
-      for (py::ssize_t i = begin; i < end; ++i) {
-        if (ok && !ok[i]) {
-          std::fill(Q_out + 48 * i, Q_out + 48 * (i + 1), std::nan(""));
-          std::fill(ls_out + 8 * i, ls_out + 8 * (i + 1), true);
+      for (py::ssize_t i = begin; i < end; i += W) {
+        const int m = int(std::min<py::ssize_t>(W, end - i));
+        const bool all_ok = !ok || std::all_of(ok + i, ok + i + m, [](bool b) { return b; });
+        const auto solve = [&](const double* R_b, const double* p_b) {
+          if (branch < 0)
+            stack.solve(m, R_b, p_b, Q_out + 48 * i, ls_out + 8 * i);
+          else
+            stack.solve_branch(m, R_b, p_b, branch, Q_out + 6 * i, ls_out + i);
+        };
+        if (all_ok) {
+          solve(R_in + 9 * i, p_in + 3 * i);
           continue;
         }
-        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
-        const auto sol = solver.solve(R_0T, Vec3d(p_in + 3 * i));
-        for (int j = 0; j < 8; ++j) {
-          Eigen::Map<Vec6d>(Q_out + 48 * i + 6 * j) = sol[j];
-          ls_out[8 * i + j] = sol.is_ls[j];
+        std::array<double, 9 * W> R_b;
+        std::array<double, 3 * W> p_b{};
+        for (int j = 0; j < m; ++j) {
+          const bool good = ok[i + j];
+          for (int k = 0; k < 9; ++k)  // identity: entries 0, 4, 8
+            R_b[9 * j + k] = good ? R_in[9 * (i + j) + k] : double(k % 4 == 0);
+          for (int k = 0; k < 3; ++k) p_b[3 * j + k] = good ? p_in[3 * (i + j) + k] : 0.0;
         }
+        solve(R_b.data(), p_b.data());
+        for (int j = 0; j < m; ++j)
+          if (!ok[i + j]) {
+            std::fill(Q_out + 6 * rows * (i + j), Q_out + 6 * rows * (i + j + 1), std::nan(""));
+            std::fill(ls_out + rows * (i + j), ls_out + rows * (i + j + 1), true);
+          }
       }
     };
     {
       py::gil_scoped_release release;
-      // A thread costs tens of microseconds to start: give each at least 4096 poses.
+      // A thread costs tens of microseconds to start: give each at least 4096 poses, in
+      // chunks that start on a multiple of W.
       const py::ssize_t k = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n / 4096));
+      const auto cut = [&](py::ssize_t t) { return t == k ? n : n * t / k / W * W; };
       std::vector<std::thread> pool;
-      for (py::ssize_t t = 1; t < k; ++t)
-        pool.emplace_back(solve_range, n * t / k, n * (t + 1) / k);
-      solve_range(0, n / k);
+      for (py::ssize_t t = 1; t < k; ++t) pool.emplace_back(solve_range, cut(t), cut(t + 1));
+      solve_range(0, cut(1));
       for (auto& th : pool) th.join();
     }
     return py::make_tuple(Q, is_ls);
@@ -299,9 +333,9 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<StackSolver>(m, "URSolver")
       .def(py::init([](const Array& H, const Array& P, const Array& R_6T, double rotation_tol) {
-             return StackSolver{URSolver<double>(kinematics(H, P, R_6T)), rotation_tol};
+             return StackSolver{URStackSolver<double>(kinematics(H, P, R_6T)), rotation_tol};
            }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("rotation_tol"))
-      .def("ik_one", &StackSolver::ik_one, py::arg("R"), py::arg("p"))
+      .def("ik_one", &StackSolver::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
       .def("ik", &StackSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
-           py::arg("threads") = 1);
+           py::arg("threads") = 1, py::arg("branch") = -1);
 }

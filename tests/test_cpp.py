@@ -23,8 +23,10 @@ def run(*cmd):
 def installed(tmp_path_factory):
     build, prefix = tmp_path_factory.mktemp("build"), tmp_path_factory.mktemp("prefix")
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    # For this machine's widest SIMD (the sanitizer build below takes the portable SSE2 path).
     run("cmake", "-S", ROOT, "-B", build, *generator, "-DCMAKE_BUILD_TYPE=Release",
-        f"-DCMAKE_INSTALL_PREFIX={prefix}", "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=ON")
+        f"-DCMAKE_INSTALL_PREFIX={prefix}", "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=ON",
+        "-DGEOIK_NATIVE=ON")
     run("cmake", "--build", build, "--parallel", str(os.cpu_count() or 2))
     run("cmake", "--install", build)
     return build, prefix

@@ -161,3 +161,21 @@ def test_ur_ik_function_needs_ur_form():
     with pytest.raises(ValueError, match="not in UR form"):
         geoik.ur_ik(kin, R, p)
     np.testing.assert_allclose(geoik.URRobot(kin).ik(R, p).q, robot.ik(R, p).q, atol=1e-12)
+
+
+def test_one_branch_is_that_column_of_all_eight():
+    robot = geoik.robot("ur16e")
+    q = random_q(np.random.default_rng(16), 3000)
+    R, p = robot.fk(q)
+    p[::7] *= 2.5  # some unreachable: least-squares flags too
+    full = robot.ik(R, p)
+    for b in range(8):
+        one = robot.ik(R, p, branch=b)
+        assert one.q.shape == (3000, 6) and one.is_ls.shape == (3000,)
+        np.testing.assert_allclose(one.q, full.q[:, b], rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(one.is_ls, full.is_ls[:, b])
+        single = robot.ik(R[11], p[11], branch=b)
+        np.testing.assert_allclose(single.q, full.q[11, b], rtol=0, atol=1e-12)
+        assert single.is_ls == full.is_ls[11, b]
+    with pytest.raises(ValueError, match=r"`branch` must be an integer in \[0, 8\)"):
+        robot.ik(R, p, branch=8)

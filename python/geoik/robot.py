@@ -29,6 +29,17 @@ class IKSolutions(NamedTuple):
         return ~np.isnan(self.q[..., 0, 0])
 
 
+class IKSolution(NamedTuple):
+    """One branch's IK solution of one pose or a stack: q (..., 6) rad, is_ls (...)."""
+    q: np.ndarray
+    is_ls: np.ndarray
+
+    @property
+    def valid(self):
+        """(...) bool: False where the pose was invalid and not solved (on_invalid="nan")."""
+        return ~np.isnan(self.q[..., 0])
+
+
 _new_tuple = tuple.__new__
 
 
@@ -98,7 +109,8 @@ class URRobot:
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
 
-    def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None):
+    def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None,
+           branch=None):
         """All 8 IK solutions of ik(R, p) or ik(T).
 
         R (3, 3) and p (3,) give q (8, 6) and is_ls (8,); stacks R (..., 3, 3), p (..., 3)
@@ -114,16 +126,19 @@ class URRobot:
         det <= 0 is still rejected.
         threads: threads for a stack (default: all cores); each gets at least 4096 poses, so
         small stacks run on one. The GIL is released while solving.
+        branch: an int in [0, 8) solves that branch alone and returns IKSolution, q (..., 6)
+        and is_ls (...): the same numbers as ik(...).q[..., branch, :], in less time.
         """
         if on_invalid not in ("raise", "nan"):
             raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
         if threads is not None:
             threads = _threads(threads)
+        b = -1 if branch is None else _branch(branch)
         if len(pose) == 2 and not project_rotation:  # one valid float64 pose: all in C++
-            fast = self._solver.ik_one(*pose)
-            if fast is not None:
-                return _new_tuple(IKSolutions, fast)  # IKSolutions(*fast), 100 ns sooner
-        return _solve(self._solver, pose, on_invalid, project_rotation, threads)
+            fast = self._solver.ik_one(*pose, b)
+            if fast is not None:  # IKSolutions(*fast), 100 ns sooner
+                return _new_tuple(IKSolutions if b < 0 else IKSolution, fast)
+        return _solve(self._solver, pose, on_invalid, project_rotation, threads, b)
 
 
 def _threads(threads):
@@ -134,9 +149,18 @@ def _threads(threads):
     return int(threads)
 
 
-def _solve(solver, pose, on_invalid="raise", project_rotation=False, threads=None):
+def _branch(branch):
+    if isinstance(branch, bool) or not isinstance(branch, (int, np.integer)) or \
+            not 0 <= branch < 8:
+        raise ValueError(f"`branch` must be an integer in [0, 8) or None, got {branch!r}")
+    return int(branch)
+
+
+def _solve(solver, pose, on_invalid="raise", project_rotation=False, threads=None, branch=-1):
     R, p, leading, valid = _poses(pose, on_invalid, project_rotation)
-    Q, is_ls = solver.ik(R, p, valid, _threads(threads))
+    Q, is_ls = solver.ik(R, p, valid, _threads(threads), branch)
+    if branch >= 0:
+        return IKSolution(Q.reshape(leading + (6,)), is_ls.reshape(leading))
     return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
 
 
@@ -177,4 +201,4 @@ def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):
     return _solve(solver, (R, p), on_invalid, project_rotation, threads)
 
 
-__all__ = ["IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]
+__all__ = ["IKSolution", "IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <random>
+#include <vector>
 
 // Explicit instantiation compiles every template for both scalars, used or not.
 namespace geoik {
@@ -28,6 +30,8 @@ template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, con
 template SolutionSet<Vec6d, 8> ur_ik(const Kinematics<double>&, const Mat3d&, const Vec3d&);
 template class URSolver<float>;
 template class URSolver<double>;
+template class URStackSolver<float>;
+template class URStackSolver<double>;
 template Kinematics<float> to_ur_form(const Kinematics<float>&, float, float);
 template Kinematics<double> to_ur_form(const Kinematics<double>&, double, double);
 template Kinematics<float> dh_to_kin(const Vec6f&, const Vec6f&, const Vec6f&, const Vec6f&);
@@ -130,6 +134,54 @@ template <typename T> void test_branches() {
   }
 }
 
+// The SIMD stack solver against the scalar one: every solution and flag, in a stack whose
+// length is not a multiple of the lane count, with wrist-singular, unreachable and NaN poses
+// mixed in (singular lanes beside regular ones take the select paths both ways).
+template <typename T> void test_stack(double tol) {
+  const Kinematics<T> kin = robots::ur3e<T>();
+  const URStackSolver<T> stack(kin);
+  const int n = 8 * URStackSolver<T>::W + 3;
+  std::mt19937 rng(29);
+  std::vector<T> R(9 * n), p(3 * n), Q(48 * n), Q1(6 * n);
+  std::unique_ptr<bool[]> ls(new bool[8 * n]), ls1(new bool[n]);
+  for (int i = 0; i < n; ++i) {
+    Vec6<T> q = random_q<T>(rng);
+    if (i % 5 == 1) q[4] = T(0);
+    Pose<T> X = fwdkin(kin, q);
+    if (i % 7 == 2) X.p *= T(2.5);
+    if (i == 5) X.p[1] = std::numeric_limits<T>::quiet_NaN();
+    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = X.R;
+    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = X.p;
+  }
+  stack.solve(n, R.data(), p.data(), Q.data(), ls.get());
+  for (int b = 0; b < 8; b += 3) {
+    stack.solve_branch(n, R.data(), p.data(), b, Q1.data(), ls1.get());
+    for (int i = 0; i < n; ++i) {
+      bool same = ls1[i] == ls[8 * i + b];
+      for (int k = 0; k < 6; ++k)
+        same = same && (Q1[6 * i + k] == Q[48 * i + 6 * b + k] ||
+                        (std::isnan(Q1[6 * i + k]) && std::isnan(Q[48 * i + 6 * b + k])));
+      CHECK(same, "stack branch %d of pose %d differs from the stack's solution", b, i);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const Mat3<T> R_i = Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(&R[9 * i]);
+    const auto sol = stack.scalar().solve(R_i, Vec3<T>(&p[3 * i]));
+    for (int j = 0; j < 8; ++j) {
+      const Eigen::Map<const Vec6<T>> q(&Q[48 * i + 6 * j]);
+      if (i == 5) {
+        CHECK(q.hasNaN(), "NaN pose %d solution %d has no NaN", i, j);
+        continue;
+      }
+      const double diff = double((q - sol[j]).cwiseAbs().maxCoeff());
+      const bool wrapped = std::abs(diff - 2 * 3.141592653589793) < tol;  // +-pi either side
+      CHECK(diff <= tol || wrapped, "pose %d solution %d: stack and scalar differ by %g", i, j,
+            diff);
+      CHECK(ls[8 * i + j] == sol.is_ls[j], "pose %d solution %d: flags differ", i, j);
+    }
+  }
+}
+
 // The seed's singular pose q = 0 (UR5e): all 8 solutions, q = 0 among the exact ones. The
 // elbow is at its fold there, where q3 moves as the square root of the rounding in the pose:
 // 3e-8 rad in double, 7e-4 in float (sqrt of each epsilon, times the arm's lengths).
@@ -225,6 +277,8 @@ int main() {
   test_zero_pose<float>(5e-3, 1e-5);
   test_nan<double>();
   test_nan<float>();
+  test_stack<double>(1e-9);
+  test_stack<float>(2e-2);
   test_branches<double>();
   test_branches<float>();
   test_atan2<double>(3.0);

@@ -45,8 +45,40 @@ template <> struct AtanSeries<float> {
 /// x < 0 gives pi - r, y < 0 negates. NaN in either input gives NaN. Zeros: atan2(0, 0) = 0,
 /// and the sign of a zero is ignored (atan2(-0, 1) = +0, atan2(0, -0) = 0, where glibc gives
 /// -0 and pi); infinite inputs are not supported.
-/// Written on Eigen's packet primitives (SSE2 by default, AVX with -march=native): Eigen
-/// 3.4 evaluates Array::select one scalar at a time, with branches.
+/// One packet of lanes, on Eigen's packet primitives (SSE2 by default, AVX with
+/// -march=native): Eigen 3.4 evaluates Array::select one scalar at a time, with branches.
+template <typename T>
+typename Eigen::internal::packet_traits<T>::type atan2_packet(
+    const typename Eigen::internal::packet_traits<T>::type& py,
+    const typename Eigen::internal::packet_traits<T>::type& px) {
+  using namespace Eigen::internal;
+  using Packet = typename packet_traits<T>::type;
+  using P = detail::PiParts<T>;
+  using Series = detail::AtanSeries<T>;
+  const Packet zero = pset1<Packet>(T(0));
+  const Packet tan_pi_8 = pset1<Packet>(T(0.41421356237309504880168872420969808L));
+  const Packet ax = pabs(px), ay = pabs(py);
+  const Packet hi = pmax(ax, ay), lo = pmin(ax, ay);
+  // u = t or (t - 1) / (t + 1) = (lo - hi) / (lo + hi): one division either way.
+  const Packet big = pcmp_lt(pmul(tan_pi_8, hi), lo);
+  const Packet num = pselect(big, psub(lo, hi), lo), den = pselect(big, padd(lo, hi), hi);
+  const Packet u = pselect(pcmp_lt(zero, hi), pdiv(num, den), zero);
+  const Packet z = pmul(u, u);
+  Packet s = pset1<Packet>(Series::c[Series::K - 1]);  // Horner, highest term first
+  for (int k = Series::K - 2; k >= 0; --k) s = pmadd(s, z, pset1<Packet>(Series::c[k]));
+  const Packet us = pmul(u, s);
+  // r = atan(t): pi/4 (as hi and lo quarters) + atan(u) for the reduced range.
+  Packet r = pselect(big, padd(padd(pset1<Packet>(P::hi / T(4)), us), pset1<Packet>(P::lo / T(4))),
+                     us);
+  r = pselect(pcmp_lt(ax, ay),
+              padd(psub(pset1<Packet>(P::hi / T(2)), r), pset1<Packet>(P::lo / T(2))), r);
+  r = pselect(pcmp_lt(px, zero), padd(psub(pset1<Packet>(P::hi), r), pset1<Packet>(P::lo)), r);
+  r = pselect(pcmp_lt(py, zero), pnegate(r), r);
+  const Packet is_num = pand(pcmp_eq(px, px), pcmp_eq(py, py));
+  return pselect(is_num, r, pset1<Packet>(std::numeric_limits<T>::quiet_NaN()));
+}
+
+/// atan2_packet over arrays whose length is a multiple of the SIMD width.
 template <typename T, int N>
 Eigen::Array<T, N, 1> atan2_array(const Eigen::Array<T, N, 1>& y,
                                   const Eigen::Array<T, N, 1>& x) {
@@ -54,35 +86,10 @@ Eigen::Array<T, N, 1> atan2_array(const Eigen::Array<T, N, 1>& y,
   using Packet = typename packet_traits<T>::type;
   constexpr int L = packet_traits<T>::size;
   static_assert(N % L == 0, "atan2_array: N must be a multiple of the SIMD width");
-  using P = detail::PiParts<T>;
-  using Series = detail::AtanSeries<T>;
-  const Packet zero = pset1<Packet>(T(0));
-  const Packet tan_pi_8 = pset1<Packet>(T(0.41421356237309504880168872420969808L));
   Eigen::Array<T, N, 1> out;
-  for (int i = 0; i < N; i += L) {
-    const Packet px = ploadu<Packet>(x.data() + i), py = ploadu<Packet>(y.data() + i);
-    const Packet ax = pabs(px), ay = pabs(py);
-    const Packet hi = pmax(ax, ay), lo = pmin(ax, ay);
-    // u = t or (t - 1) / (t + 1) = (lo - hi) / (lo + hi): one division either way.
-    const Packet big = pcmp_lt(pmul(tan_pi_8, hi), lo);
-    const Packet num = pselect(big, psub(lo, hi), lo), den = pselect(big, padd(lo, hi), hi);
-    const Packet u = pselect(pcmp_lt(zero, hi), pdiv(num, den), zero);
-    const Packet z = pmul(u, u);
-    Packet s = pset1<Packet>(Series::c[Series::K - 1]);  // Horner, highest term first
-    for (int k = Series::K - 2; k >= 0; --k) s = pmadd(s, z, pset1<Packet>(Series::c[k]));
-    const Packet us = pmul(u, s);
-    // r = atan(t): pi/4 (as hi and lo quarters) + atan(u) for the reduced range.
-    Packet r = pselect(big, padd(padd(pset1<Packet>(P::hi / T(4)), us), pset1<Packet>(P::lo / T(4))),
-                       us);
-    r = pselect(pcmp_lt(ax, ay),
-                padd(psub(pset1<Packet>(P::hi / T(2)), r), pset1<Packet>(P::lo / T(2))), r);
-    r = pselect(pcmp_lt(px, zero), padd(psub(pset1<Packet>(P::hi), r), pset1<Packet>(P::lo)),
-                r);
-    r = pselect(pcmp_lt(py, zero), pnegate(r), r);
-    const Packet is_num = pand(pcmp_eq(px, px), pcmp_eq(py, py));
-    r = pselect(is_num, r, pset1<Packet>(std::numeric_limits<T>::quiet_NaN()));
-    pstoreu(out.data() + i, r);
-  }
+  for (int i = 0; i < N; i += L)
+    pstoreu(out.data() + i,
+            atan2_packet<T>(ploadu<Packet>(y.data() + i), ploadu<Packet>(x.data() + i)));
   return out;
 }
 

@@ -15,4 +15,6 @@
 #include "geoik/axes.hpp"
 #include "geoik/ur_form.hpp"
 #include "geoik/ur_ik.hpp"
+#include "geoik/lanes.hpp"
+#include "geoik/ur_ik_stack.hpp"
 #include "geoik/presets.hpp"

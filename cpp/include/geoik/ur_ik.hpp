@@ -144,6 +144,8 @@ template <typename T> class URSolver {
   }
 
  private:
+  template <typename> friend class URStackSolver;  // reads the coefficients below
+
   // SIMD lanes for one branch's 6 angles: 8, or a whole packet where packets are wider.
   static constexpr int branch_lanes =
       Eigen::internal::packet_traits<T>::size > 8 ? Eigen::internal::packet_traits<T>::size : 8;
