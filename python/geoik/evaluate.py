@@ -141,10 +141,11 @@ def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
     """Python ns per pose: one pose per call, geoik's stacked call (one thread and all
     cores), EAIK's batched call (one thread), and the NumPy reference."""
     m = min(m_single, len(p))
+    poses = [(R[i], p[i]) for i in range(m)]  # sliced beforehand: the time is the call's
     out = {}
     for s in solver_list:
         out[s.name] = {"single": _per_pose_ns(
-            lambda: [s.solve_one(R[i], p[i]) for i in range(m)], m, repeat)}
+            lambda: [s.solve_one(R_i, p_i) for R_i, p_i in poses], m, repeat)}
     out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p, threads=1), len(p), repeat)
     cores = os.cpu_count() or 1
     if cores > 1:
@@ -157,7 +158,7 @@ def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
     kin = reference.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
     k = min(50, len(p))
     out["NumPy reference"] = {"single": _per_pose_ns(
-        lambda: [reference.ur_ik(kin, R[i], p[i]) for i in range(k)], k, 1)}
+        lambda: [reference.ur_ik(kin, R_i, p_i) for R_i, p_i in poses[:k]], k, 1)}
     return out
 
 

@@ -101,6 +101,7 @@ class URRobot:
         self.kin = Kinematics(*_core.to_ur_form(kin.H, kin.P, kin.R_6T, tol, tol))
         self.name = name
         self._solver = _core.URSolver(self.kin.H, self.kin.P, self.kin.R_6T, v.ROTATION_TOL)
+        self._ik_one = self._solver.ik_one
 
     def __repr__(self):
         return f"URRobot({self.name!r})" if self.name else f"URRobot({self.kin!r})"
@@ -129,14 +130,21 @@ class URRobot:
         branch: an int in [0, 8) solves that branch alone and returns IKSolution, q (..., 6)
         and is_ls (...): the same numbers as ik(...).q[..., branch, :], in less time.
         """
+        # One valid float64 pose with the defaults: all in C++ (ik_one returns None for
+        # anything it does not take, which then gets the checks and their messages).
+        if (branch is None and threads is None and on_invalid == "raise" and
+                not project_rotation and len(pose) == 2):
+            fast = self._ik_one(pose[0], pose[1], -1)
+            if fast is not None:
+                return _new_tuple(IKSolutions, fast)  # IKSolutions(*fast), 100 ns sooner
         if on_invalid not in ("raise", "nan"):
             raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
         if threads is not None:
             threads = _threads(threads)
         b = -1 if branch is None else _branch(branch)
-        if len(pose) == 2 and not project_rotation:  # one valid float64 pose: all in C++
-            fast = self._solver.ik_one(*pose, b)
-            if fast is not None:  # IKSolutions(*fast), 100 ns sooner
+        if len(pose) == 2 and not project_rotation:
+            fast = self._ik_one(pose[0], pose[1], b)
+            if fast is not None:
                 return _new_tuple(IKSolutions if b < 0 else IKSolution, fast)
         return _solve(self._solver, pose, on_invalid, project_rotation, threads, b)
 
