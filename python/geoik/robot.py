@@ -7,6 +7,7 @@ import numpy as np
 
 from . import _core
 from . import _validate as v
+from . import limits as lim
 from .kinematics import Kinematics, fwdkin
 
 UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
@@ -27,6 +28,23 @@ class IKSolutions(NamedTuple):
     def valid(self):
         """(...) bool: False where the pose was invalid and not solved (on_invalid="nan")."""
         return ~np.isnan(self.q[..., 0, 0])
+
+
+class IKChoice(NamedTuple):
+    """The solution chosen for each pose: q (..., 6) rad (2pi-shifted within the limits),
+    is_ls (...), branch (...) (-1 if none), distance (...) to the seed (inf if none)."""
+    q: np.ndarray
+    is_ls: np.ndarray
+    branch: np.ndarray
+    distance: np.ndarray
+
+
+class IKAll(NamedTuple):
+    """Every solution of one pose within the limits, 2pi variants included: q (M, 6),
+    is_ls (M,), branch (M,) (the ik branch each came from)."""
+    q: np.ndarray
+    is_ls: np.ndarray
+    branch: np.ndarray
 
 
 class IKSolution(NamedTuple):
@@ -93,13 +111,17 @@ class URRobot:
     URRobot(kin) checks the structure (ValueError naming the failed condition) and slides the
     joint origins into UR form (p_12 = p_56 = 0, same forward kinematics); robot.kin is that
     normalised Kinematics. tol: rad between axes and metres between axis lines.
+    limits: (6, 2) [lower, upper] per joint, rad (+-inf: continuous); default +-2pi. ik
+    ignores them (its angles are in [-pi, pi]); ik_all and ik_closest honour them.
     """
 
-    def __init__(self, kin, tol=UR_TOL, name=None):
+    def __init__(self, kin, tol=UR_TOL, name=None, limits=None):
         if not isinstance(kin, Kinematics):
             raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
         self.kin = Kinematics(*_core.to_ur_form(kin.H, kin.P, kin.R_6T, tol, tol))
         self.name = name
+        self.limits = lim.check(np.array([[-2 * np.pi, 2 * np.pi]] * 6) if limits is None
+                                else limits)
         self._solver = _core.URSolver(self.kin.H, self.kin.P, self.kin.R_6T, v.ROTATION_TOL)
         self._ik_one = self._solver.ik_one
 
@@ -149,6 +171,60 @@ class URRobot:
         return _solve(self._solver, pose, on_invalid, project_rotation, threads, b)
 
 
+    def ik_all(self, *pose, least_squares=False):
+        """Every solution of one pose (R, p) or T within self.limits, each joint's 2pi
+        variants included (up to 8 x 2^5 on a UR with the ROS limits), without enumerating
+        what the limits exclude. Exact solutions only unless least_squares. Solutions that
+        coincide (merged branches at a singular pose) are listed once. Returns IKAll."""
+        sol = self.ik(*pose)
+        if sol.q.ndim != 2:
+            raise ValueError("ik_all takes one pose; use ik_closest or ik for stacks")
+        rows, flags, branches = [], [], []
+        for b in range(8):
+            if sol.is_ls[b] and not least_squares:
+                continue
+            for q in lim.variants(sol.q[b], self.limits):
+                if any(np.abs(q - r).max() <= 1e-12 for r in rows):
+                    continue
+                rows.append(q)
+                flags.append(sol.is_ls[b])
+                branches.append(b)
+        return IKAll(np.array(rows).reshape(-1, 6), np.array(flags, dtype=bool),
+                     np.array(branches, dtype=int))
+
+    def ik_closest(self, *pose, q_seed, metric="l2", weights=None):
+        """The solution within self.limits nearest q_seed, for one pose or a stack.
+
+        Each joint of each of the 8 solutions takes its 2pi shift within the limits nearest
+        the seed's joint (joint by joint, which minimises every metric below at once); the
+        solution with the least distance then wins, exact ones before least-squares ones.
+        metric: "l1" (sum of |dq|), "l2" (Euclidean), "linf" (the largest joint move);
+        weights (6,) scale each joint's |dq| (default 1). q_seed is (6,) or one per pose.
+        Where no solution fits the limits: q NaN, branch -1, distance inf. Returns IKChoice.
+        """
+        weights = lim.check_weights(weights)
+        sol = self.ik(*pose)
+        seed = v.as_float_array(q_seed, "q_seed")
+        leading = sol.q.shape[:-2]
+        if seed.shape[-1:] != (6,) or seed.shape[:-1] not in ((), leading):
+            raise ValueError(f"Expected `q_seed` to have shape (6,) or {leading + (6,)}, got "
+                             f"{seed.shape}")
+        v.check_finite(seed, "q_seed")
+        seed = np.broadcast_to(seed, leading + (6,))
+        shifted, feasible = lim.nearest(sol.q, seed[..., None, :], self.limits)
+        d = np.where(feasible, lim.distance(shifted - seed[..., None, :], metric, weights),
+                     np.inf)
+        exact = np.where(sol.is_ls, np.inf, d)
+        use_exact = np.isfinite(exact.min(axis=-1))
+        best = np.where(use_exact, exact.argmin(axis=-1), d.argmin(axis=-1))
+        pick = lambda a: np.take_along_axis(a, best[..., None], axis=-1)[..., 0]
+        dist = pick(d)
+        q = np.take_along_axis(shifted, best[..., None, None], axis=-2)[..., 0, :]
+        found = np.isfinite(dist)
+        return IKChoice(np.where(found[..., None], q, np.nan), (pick(sol.is_ls) & found) | ~found,
+                        np.where(found, best, -1), dist)
+
+
 def _threads(threads):
     if threads is None:
         return os.cpu_count() or 1
@@ -184,10 +260,11 @@ def robots():
 
 def robot(name):
     """A preset URRobot by name (see robots()): UR's nominal DH, base = UR's Base frame,
-    tool = the flange (DH frame 6, ROS tool0)."""
+    tool = the flange (DH frame 6, ROS tool0), the ROS description's joint limits (+-2pi,
+    the elbow +-pi, joint 6 continuous on the UR3 and UR3e)."""
     _check_name(name)
     (H, P, R_6T), _ = _core.ur_model(name)
-    return URRobot(Kinematics(H, P, R_6T), name=name)
+    return URRobot(Kinematics(H, P, R_6T), name=name, limits=lim.preset_limits(name))
 
 
 def ur_dh(name):
@@ -209,4 +286,4 @@ def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):
     return _solve(solver, (R, p), on_invalid, project_rotation, threads)
 
 
-__all__ = ["IKSolution", "IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]
+__all__ = ["IKAll", "IKChoice", "IKSolution", "IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]
