@@ -8,6 +8,7 @@ import numpy as np
 from . import _core
 from . import _validate as v
 from . import limits as lim
+from .jacobian import frames, jacobian
 from .kinematics import Kinematics, fwdkin
 
 UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
@@ -131,6 +132,50 @@ class URRobot:
     def fk(self, q):
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
+
+    def jacobian(self, q):
+        """Geometric Jacobian (..., 6, 6) at q: rows [v; w] of the tool point in the base frame
+        (see geoik.jacobian.jacobian)."""
+        return jacobian(self.kin, q)
+
+    def manipulability(self, q):
+        """Yoshikawa's measure sqrt(det(J J^T)) (...): 0 at a singularity. J mixes metres and
+        radians, so compare it only between poses of one arm."""
+        return np.abs(np.linalg.det(self.jacobian(q)))
+
+    def min_singular_value(self, q):
+        """Smallest singular value of J (...): how far q is from losing a direction of motion
+        (the seed prints 5.7e-17 at q = 0)."""
+        return np.linalg.svd(self.jacobian(q), compute_uv=False)[..., -1]
+
+    def singularities(self, q, tol=1e-6):
+        """Which singularity each q (..., 6) is at, within tol: {"wrist": axes 2, 3, 4, 6
+        parallel (sin of their angle <= tol), "elbow": the forearm and upper arm aligned
+        (sin <= tol), "shoulder": the wrist centre within tol metres of the plane of axes 1
+        and 2}, each a (...) bool array. is_singular is their union. The default tol allows
+        for IK answers at a fold, whose joints move as the square root of the pose's rounding
+        (q3 = +-3e-8 at the seed's q = 0)."""
+        q, leading = v.stacked(q, "q", (6,))
+        h, p, _ = frames(self.kin, q)
+        h2, h6 = h[:, 1], h[:, 5]
+        wrist = np.linalg.norm(np.cross(h2, h6), axis=-1) <= tol
+        upper, fore = p[:, 2] - p[:, 1], p[:, 3] - p[:, 2]
+        perp = lambda x: x - np.sum(x * h2, axis=-1)[:, None] * h2
+        u, f = perp(upper), perp(fore)
+        sin_elbow = np.linalg.norm(np.cross(u, f), axis=-1) / np.maximum(
+            np.linalg.norm(u, axis=-1) * np.linalg.norm(f, axis=-1), 1e-300)
+        elbow = sin_elbow <= tol
+        normal = np.cross(h[:, 0], h2)
+        normal /= np.linalg.norm(normal, axis=-1)[:, None]
+        shoulder = np.abs(np.sum(normal * (p[:, 4] - p[:, 0]), axis=-1)) <= tol
+        shape = lambda a: a.reshape(leading)
+        return {"wrist": shape(wrist), "elbow": shape(elbow), "shoulder": shape(shoulder)}
+
+    def is_singular(self, q, tol=1e-6):
+        """(...) bool: q at a wrist, elbow or shoulder singularity (see singularities). For
+        IK results: robot.is_singular(sol.q) flags each of the 8 solutions."""
+        s = self.singularities(q, tol)
+        return s["wrist"] | s["elbow"] | s["shoulder"]
 
     def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None,
            branch=None):

@@ -1,0 +1,38 @@
+"""The geometric Jacobian of a 6R arm and the measures of how close q is to a singularity."""
+
+import numpy as np
+
+from . import _validate as v
+
+
+def _rodrigues(k, theta):
+    """R(k, theta) for a stack of angles: (...,) -> (..., 3, 3), k a unit 3-vector."""
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    s, c = np.sin(theta)[..., None, None], np.cos(theta)[..., None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def frames(kin, q):
+    """Joint axes and origins in the base frame at q (..., 6): h (..., 6, 3) and p (..., 6, 3),
+    and the tool point p_0T (..., 3)."""
+    q = np.asarray(q)
+    R = np.broadcast_to(np.eye(3), q.shape[:-1] + (3, 3))
+    p = np.broadcast_to(kin.P[:, 0], q.shape[:-1] + (3,))
+    h_out, p_out = [], []
+    for i in range(6):
+        h_out.append(R @ kin.H[:, i])
+        p_out.append(p)
+        R = R @ _rodrigues(kin.H[:, i], q[..., i])
+        p = p + R @ kin.P[:, i + 1]
+    return np.stack(h_out, axis=-2), np.stack(p_out, axis=-2), p
+
+
+def jacobian(kin, q):
+    """J (..., 6, 6) at q (6,) or (..., 6): rows 0-2 the tool point's linear velocity, rows
+    3-5 the angular velocity, both in the base frame, per unit joint rate; column i is
+    [h_i x (p_0T - p_i); h_i]."""
+    q, leading = v.stacked(q, "q", (6,))
+    h, p, p_T = frames(kin, q)
+    linear = np.cross(h, p_T[:, None, :] - p)
+    J = np.concatenate([linear, h], axis=-1).swapaxes(-1, -2)
+    return J.reshape(leading + (6, 6))
