@@ -133,6 +133,30 @@ class URRobot:
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
 
+    def with_tool(self, T_flange_tcp):
+        """The same arm with a tool: fk and ik then use the TCP frame T_flange_tcp (4, 4),
+        given in the current tool frame. Exact: the TCP becomes part of the kinematics (R_6T
+        and p_6T), so the closed-form solver still applies."""
+        T = _transform(T_flange_tcp, "T_flange_tcp")
+        kin = self.kin
+        P = kin.P.copy()
+        P[:, 6] = kin.P[:, 6] + kin.R_6T @ T[:3, 3]
+        return self._like(Kinematics(kin.H, P, kin.R_6T @ T[:3, :3]))
+
+    def with_base(self, T_world_base):
+        """The same arm placed in a world frame: fk and ik then use world coordinates, with
+        T_world_base (4, 4) the arm's base in the world. Exact: axes and offsets are rotated
+        (H' = R H, P' = R P, p_01' = R p_01 + t, R_6T' = R R_6T)."""
+        T = _transform(T_world_base, "T_world_base")
+        R_wb, t = T[:3, :3], T[:3, 3]
+        kin = self.kin
+        P = R_wb @ kin.P
+        P[:, 0] += t
+        return self._like(Kinematics(R_wb @ kin.H, P, R_wb @ kin.R_6T))
+
+    def _like(self, kin):
+        return URRobot(kin, name=self.name, limits=self.limits)
+
     def jacobian(self, q):
         """Geometric Jacobian (..., 6, 6) at q: rows [v; w] of the tool point in the base frame
         (see geoik.jacobian.jacobian)."""
@@ -270,6 +294,14 @@ class URRobot:
                         np.where(found, best, -1), dist)
 
 
+def _transform(T, name):
+    T = v.fixed(T, name, (4, 4))
+    if np.any(T[3] != [0.0, 0.0, 0.0, 1.0]):
+        raise ValueError(f"`{name}` must be homogeneous: its last row must be [0, 0, 0, 1]")
+    v.rotations(np.ascontiguousarray(T[None, :3, :3]), f"{name}[:3, :3]")
+    return T
+
+
 def _threads(threads):
     if threads is None:
         return os.cpu_count() or 1
@@ -303,13 +335,20 @@ def robots():
     return list(_core.ur_models())
 
 
-def robot(name):
-    """A preset URRobot by name (see robots()): UR's nominal DH, base = UR's Base frame,
-    tool = the flange (DH frame 6, ROS tool0), the ROS description's joint limits (+-2pi,
-    the elbow +-pi, joint 6 continuous on the UR3 and UR3e)."""
+BASE_LINK = np.diag([-1.0, -1.0, 1.0, 1.0])  # ROS base_link <- UR Base: pi about z
+
+
+def robot(name, base="ur"):
+    """A preset URRobot by name (see robots()): UR's nominal DH, tool = the flange (DH frame
+    6, ROS tool0), the ROS description's joint limits (+-2pi, the elbow +-pi, joint 6
+    continuous on the UR3 and UR3e). base: "ur" (UR's Base frame, as the teach pendant and
+    URScript use) or "ros" (ROS's base_link: UR's Base turned by pi about z)."""
     _check_name(name)
+    if base not in ("ur", "ros"):
+        raise ValueError(f"`base` must be 'ur' or 'ros', got {base!r}")
     (H, P, R_6T), _ = _core.ur_model(name)
-    return URRobot(Kinematics(H, P, R_6T), name=name, limits=lim.preset_limits(name))
+    arm = URRobot(Kinematics(H, P, R_6T), name=name, limits=lim.preset_limits(name))
+    return arm.with_base(BASE_LINK) if base == "ros" else arm
 
 
 def ur_dh(name):
