@@ -117,8 +117,8 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
 
     report = (tmp_path / "report.md").read_text()
-    assert report.count("![") == 2 and "## Singular and unreachable poses" in report
+    assert report.count("![") == 3 and "## Singular and unreachable poses" in report
     import matplotlib.image
-    for png in ("accuracy.png", "timing.png"):
+    for png in ("accuracy.png", "timing.png", "path.png"):
         image = matplotlib.image.imread(tmp_path / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400

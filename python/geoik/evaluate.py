@@ -162,6 +162,21 @@ def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
     return out
 
 
+# The seed's path figure: a straight line between two poses of the UR5e.
+PATH_ENDS = (np.array([0.2, -1.0, 1.4, -0.4, 1.2, 0.3]), np.array([1.6, -1.8, 0.6, -1.5, -0.8, 2.9]))
+
+
+def straight_line_path(robot, n=300):
+    """All 8 solutions along the straight line between the poses of PATH_ENDS: s (n,), the
+    joints of each branch unwrapped along the path (n, 8, 6), their flags (n, 8)."""
+    from .paths import line
+    from .poses import transform
+    T0, T1 = (transform(*robot.fk(q)) for q in PATH_ENDS)
+    P = line(T0, T1, n)
+    Q, is_ls = robot.ik(P[:, :3, :3], P[:, :3, 3])
+    return {"s": np.linspace(0, 1, n), "Q": np.unwrap(Q, axis=0), "is_ls": is_ls}
+
+
 def machine():
     cpu = platform.processor() or platform.machine()
     try:
@@ -221,6 +236,7 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
         results["boundary"][s_set.name] = {s.name: boundary(robot, s, s_set)
                                            for s in solver_list}
 
+    raw["path"] = straight_line_path(robot)
     stage("timing: Python")
     R, p = robot.fk(q)
     results["timing_python"] = timing(robot, solver_list, found, R, p)

@@ -178,15 +178,42 @@ def plot_timing(res, path):
     plt.close(fig)
 
 
+def plot_path(path, path_png):
+    """The joints of all 8 branches along a straight Cartesian line (the seed's figure);
+    least-squares stretches dotted."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
+    s, Q, is_ls = path["s"], path["Q"], path["is_ls"]
+    for j, ax in enumerate(axes.flat):
+        for b in range(8):
+            exact = np.where(is_ls[:, b], np.nan, Q[:, b, j])
+            ls = np.where(is_ls[:, b], Q[:, b, j], np.nan)
+            line, = ax.plot(s, exact, linewidth=1.3, label=f"branch {b}")
+            ax.plot(s, ls, linestyle=":", color=line.get_color(), linewidth=1.3)
+        ax.set_title(f"q{j + 1} (rad)", fontsize=9)
+        ax.set_xlabel("path parameter")
+    axes.flat[0].legend(fontsize=7, ncol=2)
+    fig.suptitle("All 8 IK branches along a straight line (dotted: least-squares, beyond the "
+                 "branch's reach)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path_png, dpi=110)
+    plt.close(fig)
+
+
 def write(res, raw, out_dir):
-    """report.md, results.json, accuracy.png and timing.png in out_dir. Returns the paths."""
+    """report.md, results.json, accuracy.png, timing.png and path.png in out_dir. Returns
+    the paths."""
     os.makedirs(out_dir, exist_ok=True)
-    plot_accuracy(raw, os.path.join(out_dir, "accuracy.png"))
+    plot_accuracy({k: a for k, a in raw.items() if k != "path"},
+                  os.path.join(out_dir, "accuracy.png"))
     plot_timing(res, os.path.join(out_dir, "timing.png"))
-    paths = {name: os.path.join(out_dir, name)
-             for name in ("report.md", "results.json", "accuracy.png", "timing.png")}
+    plot_path(raw["path"], os.path.join(out_dir, "path.png"))
+    paths = {name: os.path.join(out_dir, name) for name in
+             ("report.md", "results.json", "accuracy.png", "timing.png", "path.png")}
     with open(paths["report.md"], "w") as f:
-        f.write(markdown(res, plots=("accuracy.png", "timing.png")))
+        f.write(markdown(res, plots=("accuracy.png", "timing.png", "path.png")))
     with open(paths["results.json"], "w") as f:
         json.dump(res, f, indent=1)
     return paths

@@ -157,6 +157,14 @@ class URRobot:
     def _like(self, kin):
         return URRobot(kin, name=self.name, limits=self.limits)
 
+    def ik_path(self, R, p, q_start, tol=1e-6):
+        """Joint trajectory along a stack of poses (a Cartesian path, e.g. geoik.paths.line)
+        that keeps the configuration of q_start and never jumps by 2pi: geoik.paths.follow.
+        Returns IKPath (q (N, 6), is_ls, branch, and the indices of singular, unreachable and
+        branch-change events)."""
+        from .paths import follow
+        return follow(self, R, p, q_start, tol)
+
     def jacobian(self, q):
         """Geometric Jacobian (..., 6, 6) at q: rows [v; w] of the tool point in the base frame
         (see geoik.jacobian.jacobian)."""
