@@ -49,3 +49,21 @@ def test_seed_zero_pose():
     assert robot.manipulability(np.zeros(6)) < 1e-15
     sol = robot.ik(*robot.fk(np.zeros(6)))
     assert robot.is_singular(sol.q).all()  # wrist (q5 = 0) or elbow (q3 = 0) in all 8
+
+
+def test_the_eight_branches_are_the_eight_configurations():
+    robot = geoik.robot("ur10e")
+    assert robot.configuration(np.deg2rad([0, -90, 90, -90, -90, 0])) == \
+        "shoulder front, elbow up, wrist down"
+    q = random_q(np.random.default_rng(43), 300)
+    sol = robot.ik(*robot.fk(q))
+    names = robot.configuration(sol.q)
+    assert names.shape == (300, 8)
+    regular = ~sol.is_ls.any(axis=1) & ~robot.is_singular(sol.q).any(axis=1)
+    assert regular.mean() > 0.3
+    for i in np.nonzero(regular)[0]:
+        assert len(set(names[i])) == 8, names[i]  # one configuration per branch
+        assert (robot.branch_of(sol.q[i]) == np.arange(8)).all()
+    # The generating q is the branch branch_of names, with its configuration.
+    b = robot.branch_of(q)
+    np.testing.assert_array_equal(names[np.arange(300), b], robot.configuration(q))

@@ -100,15 +100,9 @@ def follow(robot, R, p, q_start, tol=1e-6):
 
 
 def _sign_changes(robot, q):
-    """(N - 1,) bool: between poses i - 1 and i a singularity's signed measure changes sign
-    (the path passed through it without landing on it): sin q5-like wrist measure, the
-    elbow's signed sine, the shoulder's signed distance to the plane of axes 1 and 2."""
-    from .jacobian import frames
-    h, pts, _ = frames(robot.kin, q)
-    h2 = h[:, 1]
-    wrist = np.sum(np.cross(h2, h[:, 5]) * h[:, 4], axis=-1)
-    elbow = np.sum(np.cross(pts[:, 2] - pts[:, 1], pts[:, 3] - pts[:, 2]) * h2, axis=-1)
-    normal = np.cross(h[:, 0], h2)
-    shoulder = np.sum(normal * (pts[:, 4] - pts[:, 0]), axis=-1)
+    """(N - 1,) bool: between poses i - 1 and i a singular measure changes sign: the path
+    passed through that singularity without landing on it."""
+    from .jacobian import singular_measures
     change = lambda m: np.sign(m[1:]) * np.sign(m[:-1]) < 0
+    wrist, elbow, shoulder = singular_measures(robot.kin, q)
     return change(wrist) | change(elbow) | change(shoulder)

@@ -8,10 +8,12 @@ import numpy as np
 from . import _core
 from . import _validate as v
 from . import limits as lim
-from .jacobian import frames, jacobian
+from .jacobian import jacobian, singular_measures
 from .kinematics import Kinematics, fwdkin
+from .metrics import wrapped
 
 UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
+READY_POSE = np.deg2rad([0.0, -90.0, 90.0, -90.0, -90.0, 0.0])  # UR's usual "ready" pose
 
 
 class IKSolutions(NamedTuple):
@@ -188,18 +190,7 @@ class URRobot:
         for IK answers at a fold, whose joints move as the square root of the pose's rounding
         (q3 = +-3e-8 at the seed's q = 0)."""
         q, leading = v.stacked(q, "q", (6,))
-        h, p, _ = frames(self.kin, q)
-        h2, h6 = h[:, 1], h[:, 5]
-        wrist = np.linalg.norm(np.cross(h2, h6), axis=-1) <= tol
-        upper, fore = p[:, 2] - p[:, 1], p[:, 3] - p[:, 2]
-        perp = lambda x: x - np.sum(x * h2, axis=-1)[:, None] * h2
-        u, f = perp(upper), perp(fore)
-        sin_elbow = np.linalg.norm(np.cross(u, f), axis=-1) / np.maximum(
-            np.linalg.norm(u, axis=-1) * np.linalg.norm(f, axis=-1), 1e-300)
-        elbow = sin_elbow <= tol
-        normal = np.cross(h[:, 0], h2)
-        normal /= np.linalg.norm(normal, axis=-1)[:, None]
-        shoulder = np.abs(np.sum(normal * (p[:, 4] - p[:, 0]), axis=-1)) <= tol
+        wrist, elbow, shoulder = (np.abs(m) <= tol for m in singular_measures(self.kin, q))
         shape = lambda a: a.reshape(leading)
         return {"wrist": shape(wrist), "elbow": shape(elbow), "shoulder": shape(shoulder)}
 
@@ -208,6 +199,36 @@ class URRobot:
         IK results: robot.is_singular(sol.q) flags each of the 8 solutions."""
         s = self.singularities(q, tol)
         return s["wrist"] | s["elbow"] | s["shoulder"]
+
+    def configuration(self, q):
+        """Names of the configuration of q (6,) or (..., 6): "shoulder front|back, elbow
+        up|down, wrist down|up", by the signs of the three singular measures
+        (geoik.jacobian.singular_measures), named after UR's ready pose
+        (0, -90, 90, -90, -90, 0) deg, which is "shoulder front, elbow up, wrist down".
+        Exactly at a singularity that part is "singular". A (...) array of str."""
+        q, leading = v.stacked(q, "q", (6,))
+        ready = [m[0] for m in singular_measures(self.kin, READY_POSE[None])]
+        parts = []
+        for m, r, (same, other), name in zip(singular_measures(self.kin, q), ready,
+                                             (("down", "up"), ("up", "down"),
+                                              ("front", "back")),
+                                             ("wrist", "elbow", "shoulder")):
+            word = np.where(np.sign(m) == np.sign(r), same, other)
+            parts.append(np.where(m == 0, f"{name} singular", np.char.add(name + " ", word)))
+        wrist, elbow, shoulder = parts
+        out = np.char.add(np.char.add(np.char.add(shoulder, ", "), np.char.add(elbow, ", ")),
+                          wrist)
+        return out.reshape(leading) if leading else str(out[0])
+
+    def branch_of(self, q):
+        """The ik branch (4*b1 + 2*b5 + b3) whose solution of q's own pose is nearest q (each
+        joint compared modulo 2pi): (...) int. Several branches coincide at a singular pose;
+        the first is returned."""
+        q, leading = v.stacked(q, "q", (6,))
+        sol = self.ik(*self.fk(q))
+        d = np.linalg.norm(wrapped(sol.q - q[:, None, :]), axis=-1)
+        b = d.argmin(axis=-1)
+        return b.reshape(leading) if leading else int(b[0])
 
     def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None,
            branch=None):
