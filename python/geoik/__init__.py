@@ -6,11 +6,13 @@ least-squares answers where no exact one exists. See README.md.
 
 from .kinematics import Kinematics, axis_pairs, dh_to_kin, fwdkin, rot
 from .poses import pose_from_rotvec, pose_to_rotvec
-from .robot import IKSolution, IKSolutions, URRobot, robot, robots, ur_dh, ur_ik
+from . import paths
+from .robot import (IKAll, IKChoice, IKSolution, IKSolutions, URRobot, robot, robots, ur_dh,
+                    ur_ik)
 from .subproblems import sp1, sp2, sp3, sp4
 
 __version__ = "0.1.0"
 
-__all__ = ["Kinematics", "IKSolution", "IKSolutions", "URRobot", "axis_pairs", "dh_to_kin",
-           "fwdkin", "pose_from_rotvec", "pose_to_rotvec", "robot", "robots", "rot", "sp1",
-           "sp2", "sp3", "sp4", "ur_dh", "ur_ik"]
+__all__ = ["IKAll", "IKChoice", "IKSolution", "IKSolutions", "Kinematics", "URRobot",
+           "axis_pairs", "dh_to_kin", "fwdkin", "paths", "pose_from_rotvec", "pose_to_rotvec",
+           "robot", "robots", "rot", "sp1", "sp2", "sp3", "sp4", "ur_dh", "ur_ik"]

@@ -167,6 +167,24 @@ class URRobot:
         from .paths import follow
         return follow(self, R, p, q_start, tol)
 
+    def _seeded_wrist(self, pose, sol, seed, metric, weights):
+        """sol with each wrist-singular exact solution replaced by the member of its family
+        nearest the seed (geoik.wrist), in the metric of ik_closest, 2pi shifts included."""
+        from .wrist import nearest_member
+        singular = self.singularities(sol.q)["wrist"] & ~sol.is_ls
+        if not singular.any():
+            return sol
+        pose_R, pose_p, _, _ = _poses(pose, "raise", False)
+        Q = sol.q.reshape(-1, 8, 6).copy()
+        flat_seed = seed.reshape(-1, 6)
+        for i, b in zip(*np.nonzero(singular.reshape(-1, 8))):
+            def distance(q, s=flat_seed[i]):
+                shifted, ok = lim.nearest(q, s, self.limits)
+                return lim.distance(shifted - s, metric, weights) if ok else np.inf
+            Q[i, b] = nearest_member(self.kin, pose_R[i], pose_p[i], Q[i, b], flat_seed[i],
+                                     distance)
+        return IKSolutions(Q.reshape(sol.q.shape), sol.is_ls)
+
     def jacobian(self, q):
         """Geometric Jacobian (..., 6, 6) at q: rows [v; w] of the tool point in the base frame
         (see geoik.jacobian.jacobian)."""
@@ -298,6 +316,9 @@ class URRobot:
         solution with the least distance then wins, exact ones before least-squares ones.
         metric: "l1" (sum of |dq|), "l2" (Euclidean), "linf" (the largest joint move);
         weights (6,) scale each joint's |dq| (default 1). q_seed is (6,) or one per pose.
+        At the wrist singularity (q5 = 0 or pi), where a one-parameter family of solutions
+        reaches the pose, each singular branch's member nearest the seed is searched for
+        (geoik.wrist): the seed's own joints are found there when they reach the pose.
         Where no solution fits the limits: q NaN, branch -1, distance inf. Returns IKChoice.
         """
         weights = lim.check_weights(weights)
@@ -309,6 +330,7 @@ class URRobot:
                              f"{seed.shape}")
         v.check_finite(seed, "q_seed")
         seed = np.broadcast_to(seed, leading + (6,))
+        sol = self._seeded_wrist(pose, sol, seed, metric, weights)
         shifted, feasible = lim.nearest(sol.q, seed[..., None, :], self.limits)
         d = np.where(feasible, lim.distance(shifted - seed[..., None, :], metric, weights),
                      np.inf)
