@@ -67,3 +67,16 @@ def test_the_eight_branches_are_the_eight_configurations():
     # The generating q is the branch branch_of names, with its configuration.
     b = robot.branch_of(q)
     np.testing.assert_array_equal(names[np.arange(300), b], robot.configuration(q))
+
+
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_every_reachable_wrist_singular_pose_gets_a_valid_solution(name):
+    # The free angle q14 is chosen so that the arm reaches whenever it can (ur_ik.hpp):
+    # every wrist-singular pose made from a joint vector is reproduced by an exact solution.
+    robot = geoik.robot(name)
+    s = posesets.wrist(robot, 2000, np.random.default_rng(44))
+    Q, is_ls = robot.ik(s.R, s.p)
+    R_ik, p_ik = robot.fk(Q)
+    err = np.maximum(np.linalg.norm(p_ik - s.p[:, None], axis=-1),
+                     np.abs(R_ik - s.R[:, None]).max(axis=(-1, -2)))
+    assert (np.where(is_ls, np.inf, err).min(axis=1) < 1e-12).all()
