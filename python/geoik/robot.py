@@ -1,4 +1,5 @@
-"""UR-style arms: the presets, the structure check, and all-solution inverse kinematics."""
+"""UR-style arms: presets, the structure check, IK (all 8, one branch, every 2pi variant within
+the limits, nearest to a seed), Jacobian and singularities, configurations, paths, frames."""
 
 import os
 from typing import NamedTuple
