@@ -7,8 +7,9 @@ least-squares answers where no exact one exists. See README.md.
 from .kinematics import Kinematics, axis_pairs, dh_to_kin, fwdkin, rot
 from .poses import pose_from_rotvec, pose_to_rotvec
 from . import paths
-from .robot import (IKAll, IKChoice, IKSolution, IKSolutions, URRobot, robot, robots, ur_dh,
-                    ur_ik)
+from .presets import robot, robots, ur_dh
+from .results import IKAll, IKChoice, IKSolution, IKSolutions
+from .ur_robot import URRobot, ur_ik
 from .subproblems import sp1, sp2, sp3, sp4
 
 __version__ = "0.1.0"

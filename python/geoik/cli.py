@@ -9,7 +9,7 @@ import argparse
 import sys
 import time
 
-from .robot import robots
+from .presets import robots
 
 
 class Progress:

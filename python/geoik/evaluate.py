@@ -20,7 +20,7 @@ import time
 import numpy as np
 
 from . import metrics, microbench, peers, posesets, reference
-from .robot import robot as preset, robots
+from .presets import robot as preset, robots
 
 SUCCESS_TOL = 1e-6
 VALID_TOL = 1e-6

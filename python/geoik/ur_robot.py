@@ -1,112 +1,22 @@
-"""UR-style arms: presets, the structure check, IK (all 8, one branch, every 2pi variant within
+"""URRobot, a UR-style arm: the structure check, IK (all 8, one branch, every 2pi variant within
 the limits, nearest to a seed), Jacobian and singularities, configurations, paths, frames."""
-
-import os
-from typing import NamedTuple
 
 import numpy as np
 
 from . import _core
+from . import _pose_input as pose_in
 from . import _validate as v
 from . import limits as lim
 from .jacobian import jacobian, singular_measures
 from .kinematics import Kinematics, fwdkin
 from .metrics import wrapped
+from .results import IKAll, IKChoice, IKSolution, IKSolutions
 
 UR_TOL = 1e-9  # rad between axes, metres between axis lines (geoik::ur_tol_angle)
 READY_POSE = np.deg2rad([0.0, -90.0, 90.0, -90.0, -90.0, 0.0])  # UR's usual "ready" pose
 
 
-class IKSolutions(NamedTuple):
-    """All IK solutions of one pose or a stack: q (..., 8, 6) in rad, is_ls (..., 8).
-
-    Solution 4*b1 + 2*b5 + b3 takes root b1 of q1, b5 of q5 and b3 of q3. A subproblem with
-    only a least-squares root fills both of its branches with it, and those solutions have
-    is_ls = True: they minimise the subproblem's residual but do not reach the pose.
-    With on_invalid="nan", an invalid pose's 8 rows are NaN and flagged; `valid` says which.
-    """
-    q: np.ndarray
-    is_ls: np.ndarray
-
-    @property
-    def valid(self):
-        """(...) bool: False where the pose was invalid and not solved (on_invalid="nan")."""
-        return ~np.isnan(self.q[..., 0, 0])
-
-
-class IKChoice(NamedTuple):
-    """The solution chosen for each pose: q (..., 6) rad (2pi-shifted within the limits),
-    is_ls (...), branch (...) (-1 if none), distance (...) to the seed (inf if none)."""
-    q: np.ndarray
-    is_ls: np.ndarray
-    branch: np.ndarray
-    distance: np.ndarray
-
-
-class IKAll(NamedTuple):
-    """Every solution of one pose within the limits, 2pi variants included: q (M, 6),
-    is_ls (M,), branch (M,) (the ik branch each came from)."""
-    q: np.ndarray
-    is_ls: np.ndarray
-    branch: np.ndarray
-
-
-class IKSolution(NamedTuple):
-    """One branch's IK solution of one pose or a stack: q (..., 6) rad, is_ls (...)."""
-    q: np.ndarray
-    is_ls: np.ndarray
-
-    @property
-    def valid(self):
-        """(...) bool: False where the pose was invalid and not solved (on_invalid="nan")."""
-        return ~np.isnan(self.q[..., 0])
-
-
 _new_tuple = tuple.__new__
-
-
-def _first(mask):
-    return int(np.argmin(mask))
-
-
-def _poses(args, on_invalid, project_rotation):
-    """(R, p) or (T,) -> R (N, 3, 3), p (N, 3), leading shape, and valid (N,) or None.
-
-    on_invalid="raise": the first bad pose raises ValueError. "nan": shapes must still be
-    right, but a pose with a non-finite entry, a T whose last row is not [0, 0, 0, 1], or an R
-    that is not a rotation is only marked invalid.
-    """
-    if on_invalid not in ("raise", "nan"):  # also checked by URRobot.ik, for ur_ik's sake
-        raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
-    strict = on_invalid == "raise"
-    if len(args) == 1:
-        T, leading = v.stacked(args[0], "T", (4, 4), finite=strict)
-        R, p = np.ascontiguousarray(T[:, :3, :3]), np.ascontiguousarray(T[:, :3, 3])
-        homogeneous = np.all(T[:, 3, :] == [0.0, 0.0, 0.0, 1.0], axis=1)
-        if strict and not homogeneous.all():
-            where = f"T[{_first(homogeneous)}]" if T.shape[0] > 1 else "T"
-            raise ValueError(f"`{where}` must be homogeneous: its last row must be [0, 0, 0, 1]")
-        R_name = "T[..., :3, :3]"
-    elif len(args) == 2:
-        R, leading_R = v.stacked(args[0], "R", (3, 3), finite=strict)
-        p, leading_p = v.stacked(args[1], "p", (3,), finite=strict)
-        if leading_R != leading_p:
-            raise ValueError(f"`R` holds {R.shape[0]} poses of shape {leading_R} but `p` holds "
-                             f"{p.shape[0]} of shape {leading_p}")
-        leading, homogeneous, R_name = leading_R, True, "R"
-    else:
-        raise TypeError("ik takes (R, p) or a homogeneous transform T")
-    if strict:
-        if project_rotation:
-            R = v.nearest_rotations(R)
-        v.rotations(R, R_name)
-        return R, p, leading, None
-    valid = (np.isfinite(R).all(axis=(1, 2)) & np.isfinite(p).all(axis=1)) & homogeneous
-    if project_rotation:
-        R = v.nearest_rotations(R, valid)
-    err, det = _core.rotation_errors(R)
-    valid &= (err <= v.ROTATION_TOL) & (det > 0)
-    return R, p, leading, None if valid.all() else valid
 
 
 class URRobot:
@@ -140,7 +50,7 @@ class URRobot:
         """The same arm with a tool: fk and ik then use the TCP frame T_flange_tcp (4, 4),
         given in the current tool frame. Exact: the TCP becomes part of the kinematics (R_6T
         and p_6T), so the closed-form solver still applies."""
-        T = _transform(T_flange_tcp, "T_flange_tcp")
+        T = pose_in.transform(T_flange_tcp, "T_flange_tcp")
         kin = self.kin
         P = kin.P.copy()
         P[:, 6] = kin.P[:, 6] + kin.R_6T @ T[:3, 3]
@@ -150,7 +60,7 @@ class URRobot:
         """The same arm placed in a world frame: fk and ik then use world coordinates, with
         T_world_base (4, 4) the arm's base in the world. Exact: axes and offsets are rotated
         (H' = R H, P' = R P, p_01' = R p_01 + t, R_6T' = R R_6T)."""
-        T = _transform(T_world_base, "T_world_base")
+        T = pose_in.transform(T_world_base, "T_world_base")
         R_wb, t = T[:3, :3], T[:3, 3]
         kin = self.kin
         P = R_wb @ kin.P
@@ -175,7 +85,7 @@ class URRobot:
         singular = self.singularities(sol.q)["wrist"] & ~sol.is_ls
         if not singular.any():
             return sol
-        pose_R, pose_p, _, _ = _poses(pose, "raise", False)
+        pose_R, pose_p, _, _ = pose_in.poses(pose, "raise", False)
         Q = sol.q.reshape(-1, 8, 6).copy()
         flat_seed = seed.reshape(-1, 6)
         for i, b in zip(*np.nonzero(singular.reshape(-1, 8))):
@@ -279,8 +189,8 @@ class URRobot:
         if on_invalid not in ("raise", "nan"):
             raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
         if threads is not None:
-            threads = _threads(threads)
-        b = -1 if branch is None else _branch(branch)
+            threads = pose_in.threads(threads)
+        b = -1 if branch is None else pose_in.branch(branch)
         if len(pose) == 2 and not project_rotation:
             fast = self._ik_one(pose[0], pose[1], b)
             if fast is not None:
@@ -346,67 +256,12 @@ class URRobot:
                         np.where(found, best, -1), dist)
 
 
-def _transform(T, name):
-    T = v.fixed(T, name, (4, 4))
-    if np.any(T[3] != [0.0, 0.0, 0.0, 1.0]):
-        raise ValueError(f"`{name}` must be homogeneous: its last row must be [0, 0, 0, 1]")
-    v.rotations(np.ascontiguousarray(T[None, :3, :3]), f"{name}[:3, :3]")
-    return T
-
-
-def _threads(threads):
-    if threads is None:
-        return os.cpu_count() or 1
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"`threads` must be a positive integer or None, got {threads!r}")
-    return int(threads)
-
-
-def _branch(branch):
-    if isinstance(branch, bool) or not isinstance(branch, (int, np.integer)) or \
-            not 0 <= branch < 8:
-        raise ValueError(f"`branch` must be an integer in [0, 8) or None, got {branch!r}")
-    return int(branch)
-
-
 def _solve(solver, pose, on_invalid="raise", project_rotation=False, threads=None, branch=-1):
-    R, p, leading, valid = _poses(pose, on_invalid, project_rotation)
-    Q, is_ls = solver.ik(R, p, valid, _threads(threads), branch)
+    R, p, leading, valid = pose_in.poses(pose, on_invalid, project_rotation)
+    Q, is_ls = solver.ik(R, p, valid, pose_in.threads(threads), branch)
     if branch >= 0:
         return IKSolution(Q.reshape(leading + (6,)), is_ls.reshape(leading))
     return IKSolutions(Q.reshape(leading + (8, 6)), is_ls.reshape(leading + (8,)))
-
-
-def _check_name(name):
-    if name not in robots():
-        raise ValueError(f"unknown robot {name!r}; the presets are {', '.join(robots())}")
-
-
-def robots():
-    """Names of the presets: the Universal Robots arms."""
-    return list(_core.ur_models())
-
-
-BASE_LINK = np.diag([-1.0, -1.0, 1.0, 1.0])  # ROS base_link <- UR Base: pi about z
-
-
-def robot(name, base="ur"):
-    """A preset URRobot by name (see robots()): UR's nominal DH, tool = the flange (DH frame
-    6, ROS tool0), the ROS description's joint limits (+-2pi, the elbow +-pi, joint 6
-    continuous on the UR3 and UR3e). base: "ur" (UR's Base frame, as the teach pendant and
-    URScript use) or "ros" (ROS's base_link: UR's Base turned by pi about z)."""
-    _check_name(name)
-    if base not in ("ur", "ros"):
-        raise ValueError(f"`base` must be 'ur' or 'ros', got {base!r}")
-    (H, P, R_6T), _ = _core.ur_model(name)
-    arm = URRobot(Kinematics(H, P, R_6T), name=name, limits=lim.preset_limits(name))
-    return arm.with_base(BASE_LINK) if base == "ros" else arm
-
-
-def ur_dh(name):
-    """UR's published DH lengths of a preset: {"d1", "a2", "a3", "d4", "d5", "d6"} in metres."""
-    _check_name(name)
-    return _core.ur_model(name)[1]
 
 
 def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):
@@ -422,4 +277,4 @@ def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):
     return _solve(solver, (R, p), on_invalid, project_rotation, threads)
 
 
-__all__ = ["IKAll", "IKChoice", "IKSolution", "IKSolutions", "URRobot", "robot", "robots", "ur_dh", "ur_ik"]
+__all__ = ["URRobot", "ur_ik"]
