@@ -25,9 +25,10 @@ template <typename T> class URStackSolver {
 
   /// All 8 solutions of n poses.
   void solve(std::ptrdiff_t n, const T* R, const T* p, T* Q, bool* is_ls) const {
-    std::ptrdiff_t i = 0;
-    for (; i + W <= n; i += W) solve_lanes(R + 9 * i, p + 3 * i, -1, Q + 48 * i, is_ls + 8 * i);
-    for (; i < n; ++i) {  // the last few poses, one at a time
+    const std::ptrdiff_t head = n - n % W;  // whole passes of W poses
+    for (std::ptrdiff_t i = 0; i < head; i += W)
+      solve_lanes(R + 9 * i, p + 3 * i, -1, Q + 48 * i, is_ls + 8 * i);
+    for (std::ptrdiff_t i = head; i < n; ++i) {  // the last few poses, one at a time
       const auto sol = s_.solve(pose_R(R, i), pose_p(p, i));
       for (int j = 0; j < 8; ++j) {
         for (int k = 0; k < 6; ++k) Q[48 * i + 6 * j + k] = sol[j][k];
@@ -39,9 +40,10 @@ template <typename T> class URStackSolver {
   /// Solution `branch` (4*b1 + 2*b5 + b3) of n poses alone: Q (n, 6), is_ls (n,).
   void solve_branch(std::ptrdiff_t n, const T* R, const T* p, int branch, T* Q,
                     bool* is_ls) const {
-    std::ptrdiff_t i = 0;
-    for (; i + W <= n; i += W) solve_lanes(R + 9 * i, p + 3 * i, branch, Q + 6 * i, is_ls + i);
-    for (; i < n; ++i) {
+    const std::ptrdiff_t head = n - n % W;
+    for (std::ptrdiff_t i = 0; i < head; i += W)
+      solve_lanes(R + 9 * i, p + 3 * i, branch, Q + 6 * i, is_ls + i);
+    for (std::ptrdiff_t i = head; i < n; ++i) {
       const auto sol = s_.solve_branch(pose_R(R, i), pose_p(p, i), branch);
       for (int k = 0; k < 6; ++k) Q[6 * i + k] = sol.first[k];
       is_ls[i] = sol.second;
@@ -54,7 +56,9 @@ template <typename T> class URStackSolver {
   static Mat3<T> pose_R(const T* R, std::ptrdiff_t i) {
     return Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R + 9 * i);
   }
-  static Vec3<T> pose_p(const T* p, std::ptrdiff_t i) { return Vec3<T>(p + 3 * i); }
+  static Vec3<T> pose_p(const T* p, std::ptrdiff_t i) {
+    return Vec3<T>(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+  }
   using CS = lanes::CS<T>;
 
   /// Subproblem 4's two roots (detail::sp4_case, detail::sp4_pairs_xi) per lane: a least-
