@@ -289,6 +289,41 @@ PYBIND11_MODULE(_core, m) {
     return fwdkin_batch(kinematics(H, P, R_6T), q);
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
 
+  m.def("refine", [](const Array& H, const Array& P, const Array& R_6T, const Array& R,
+                     const Array& p, const Array& Q, double tol_p, double tol_R, int max_it) {
+    // Every solution Q (N, M, 6) of poses R (N, 3, 3), p (N, 3), refined on (H, P, R_6T).
+    const Kinematics<double> kin = kinematics(H, P, R_6T);
+    require_shape(R, {-1, 3, 3}, "R");
+    require_shape(p, {-1, 3}, "p");
+    require_shape(Q, {-1, -1, 6}, "Q");
+    const py::ssize_t n = R.shape(0), m = Q.shape(1);
+    if (p.shape(0) != n || Q.shape(0) != n) throw py::value_error("_core: lengths differ");
+    Array Q_out({n, m, py::ssize_t(6)}), pos({n, m}), ori({n, m});
+    py::array_t<bool> converged({n, m});
+    py::array_t<int> iterations({n, m});
+    const double *R_in = R.data(), *p_in = p.data(), *Q_in = Q.data();
+    double *q_out = Q_out.mutable_data(), *pos_out = pos.mutable_data(),
+           *ori_out = ori.mutable_data();
+    bool* conv_out = converged.mutable_data();
+    int* it_out = iterations.mutable_data();
+    {
+      py::gil_scoped_release release;
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
+        const Vec3d p_0T(p_in + 3 * i);
+        for (py::ssize_t j = 0; j < m; ++j) {
+          const py::ssize_t k = i * m + j;
+          const auto r = refine(kin, R_0T, p_0T, Vec6d(Q_in + 6 * k), tol_p, tol_R, max_it);
+          Eigen::Map<Vec6d>(q_out + 6 * k) = r.q;
+          pos_out[k] = r.position_error, ori_out[k] = r.orientation_error;
+          conv_out[k] = r.converged, it_out[k] = r.iterations;
+        }
+      }
+    }
+    return py::make_tuple(Q_out, converged, iterations, pos, ori);
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("R"), py::arg("p"), py::arg("Q"),
+     py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"));
+
   m.def("to_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
                          double tol_length) {
     try {

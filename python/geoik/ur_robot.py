@@ -46,6 +46,13 @@ class URRobot:
         """Tool pose (R (..., 3, 3), p (..., 3)) for joint angles q (6,) or (..., 6), rad."""
         return fwdkin(self.kin, q)
 
+    @staticmethod
+    def from_dh(alpha, a, d, theta=None, name=None, limits=None):
+        """From DH parameters, nominal or calibrated: URRobot when exactly UR-structured,
+        CalibratedURRobot (analytic start, refinement on the exact model) when nearly."""
+        from .calibrated import from_dh
+        return from_dh(alpha, a, d, theta, name, limits)
+
     def with_tool(self, T_flange_tcp):
         """The same arm with a tool: fk and ik then use the TCP frame T_flange_tcp (4, 4),
         given in the current tool frame. Exact: the TCP becomes part of the kinematics (R_6T

@@ -30,6 +30,10 @@ template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, con
 template SolutionSet<Vec6d, 8> ur_ik(const Kinematics<double>&, const Mat3d&, const Vec3d&);
 template class URSolver<float>;
 template class URSolver<double>;
+template Refinement<float> refine(const Kinematics<float>&, const Mat3f&, const Vec3f&,
+                                  Vec6f, float, float, int);
+template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, const Vec3d&,
+                                   Vec6d, double, double, int);
 template class URStackSolver<float>;
 template class URStackSolver<double>;
 template Kinematics<float> to_ur_form(const Kinematics<float>&, float, float);
@@ -84,6 +88,8 @@ template <typename T> void test_no_malloc() {
   sink = sink + sp4(a, b, k, T(0.1))[0];
   sink = sink + ur_ik(kin, X.R, X.p)[0][0];
   sink = sink + fwdkin(kin, q).p[0];
+  sink = sink + refine(kin, X.R, X.p, q, T(1e-5), T(1e-5)).q[0];
+  sink = sink + URSolver<T>(kin).solve_branch(X.R, X.p, 3).first[0];
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(sink == sink, "a solve returned NaN");
 }
@@ -180,6 +186,26 @@ template <typename T> void test_stack(double tol) {
       CHECK(ls[8 * i + j] == sol.is_ls[j], "pose %d solution %d: flags differ", i, j);
     }
   }
+}
+
+// Levenberg-Marquardt from a start 0.01 rad off every joint converges to the pose.
+void test_refine() {
+  const Kinematics<double> kin = robots::ur10e<double>();
+  std::mt19937 rng(31);
+  std::normal_distribution<double> N(0.0, 0.01);
+  int worst_it = 0;
+  for (int c = 0; c < 500; ++c) {
+    const Vec6d q = random_q<double>(rng);
+    const Pose<double> X = fwdkin(kin, q);
+    Vec6d start = q;
+    for (int i = 0; i < 6; ++i) start[i] += N(rng);
+    const auto r = refine(kin, X.R, X.p, start);
+    CHECK(r.converged && r.position_error <= 1e-12 && r.orientation_error <= 1e-12,
+          "case %d: %g m, %g rad after %d iterations", c, r.position_error,
+          r.orientation_error, r.iterations);
+    worst_it = std::max(worst_it, r.iterations);
+  }
+  std::printf("refine: at most %d iterations from 0.01 rad off\n", worst_it);
 }
 
 // The seed's singular pose q = 0 (UR5e): all 8 solutions, q = 0 among the exact ones. The
@@ -279,6 +305,7 @@ int main() {
   test_nan<float>();
   test_stack<double>(1e-9);
   test_stack<float>(2e-2);
+  test_refine();
   test_branches<double>();
   test_branches<float>();
   test_atan2<double>(3.0);

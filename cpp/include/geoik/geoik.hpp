@@ -17,4 +17,5 @@
 #include "geoik/ur_ik.hpp"
 #include "geoik/lanes.hpp"
 #include "geoik/ur_ik_stack.hpp"
+#include "geoik/refine.hpp"
 #include "geoik/presets.hpp"
