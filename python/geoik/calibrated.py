@@ -11,6 +11,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import _core
+from . import _pose_input as pose_in
 from .kinematics import Kinematics, fwdkin
 from .jacobian import jacobian
 from .metrics import wrapped
@@ -114,12 +115,13 @@ class CalibratedURRobot(URRobot):
     def ik_refined(self, *pose):
         """All 8 solutions refined on the exact model, with the per-solution figures
         (IKRefined). Poses as for ik (checked the same way)."""
-        from . import _pose_input as pose_in
         R, p, leading, _ = pose_in.poses(pose, "raise", False)
         start = URRobot.ik(self, R, p)
-        return self._refine(R, p, start.q, start.is_ls, leading)
+        return self._refine(R, p, start.q, leading)
 
-    def _refine(self, R, p, Q, is_ls, leading):
+    def _refine(self, R, p, Q, leading):
+        """Starts Q (N, M, 6) refined for poses (R, p); the flag is ~converged: the nominal
+        model's least-squares starts may well converge to exact answers."""
         k = self.exact
         Q = np.ascontiguousarray(Q.reshape(len(p), -1, 6))
         if Q.shape[1] == 8:
@@ -129,7 +131,7 @@ class CalibratedURRobot(URRobot):
         # A refined solution must stay in its branch: same configuration as its start.
         same = self.configuration(q) == self.configuration(Q)
         conv = conv & same
-        flags = ~conv  # the nominal model's least-squares starts may converge to exact answers
+        flags = ~conv
         m = Q.shape[1]
         shape = leading + (m,)
         return IKRefined(q.reshape(shape + (6,)), flags.reshape(shape), pos.reshape(shape),
@@ -152,14 +154,13 @@ class CalibratedURRobot(URRobot):
 
     def ik(self, *pose, on_invalid="raise", project_rotation=False, threads=None,
            branch=None):
-        from . import _pose_input as pose_in
         sol = URRobot.ik(self, *pose, on_invalid=on_invalid, project_rotation=project_rotation,
                          threads=threads, branch=branch)
         R, p, leading, valid = pose_in.poses(pose, on_invalid, project_rotation)
         Q = sol.q.reshape(len(p), -1, 6)
         flags = sol.is_ls.reshape(len(p), -1)
         ok = np.ones(len(p), dtype=bool) if valid is None else valid
-        refined = self._refine(R[ok], p[ok], Q[ok], flags[ok], (int(ok.sum()),))
+        refined = self._refine(R[ok], p[ok], Q[ok], (int(ok.sum()),))
         Q, flags = Q.copy(), flags.copy()
         Q[ok], flags[ok] = refined.q, refined.is_ls
         out_q, out_ls = Q.reshape(sol.q.shape), flags.reshape(sol.is_ls.shape)
@@ -169,9 +170,8 @@ class CalibratedURRobot(URRobot):
         moved = URRobot._seeded_wrist(self, pose, sol, seed, metric, weights)
         if moved is sol:
             return sol
-        from . import _pose_input as pose_in
         R, p, leading, _ = pose_in.poses(pose, "raise", False)
-        refined = self._refine(R, p, moved.q, moved.is_ls, leading)
+        refined = self._refine(R, p, moved.q, leading)
         return IKSolutions(refined.q, refined.is_ls)
 
 
