@@ -18,9 +18,10 @@ template <typename T> struct Problems {
   std::array<Vec3<T>, kRing> a, b, k;
   std::array<T, kRing> d;
   std::array<Pose<T>, kRing> pose;
+  std::vector<T> R_rows, p_rows;  // the poses as NumPy lays out stacks: (n, 3, 3), (n, 3)
   Kinematics<T> kin = robots::ur5e<T>();
 
-  Problems() {
+  Problems() : R_rows(9 * kRing), p_rows(3 * kRing) {
     std::mt19937 rng(42);
     std::normal_distribution<double> N(0.0, 1.0);
     std::uniform_real_distribution<double> U(-3.141592653589793, 3.141592653589793);
@@ -32,6 +33,8 @@ template <typename T> struct Problems {
       Vec6<T> q;
       for (int j = 0; j < 6; ++j) q[j] = T(U(rng));
       pose[i] = fwdkin(kin, q);
+      Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_rows.data() + 9 * i) = pose[i].R;
+      Eigen::Map<Vec3<T>>(p_rows.data() + 3 * i) = pose[i].p;
     }
   }
 };
@@ -41,113 +44,85 @@ template <typename T> const Problems<T>& problems() {
   return p;
 }
 
-template <typename T> void BM_sp1(benchmark::State& state) {
-  const auto& P = problems<T>();
+/// One item per iteration: solve(i) on problem i of the ring, its result kept alive.
+template <typename Solve> void ring(benchmark::State& state, Solve solve) {
   int i = 0;
   for (auto _ : state) {
-    auto s = sp1(P.a[i], P.b[i], P.k[i]);
-    benchmark::DoNotOptimize(s);
+    auto result = solve(i);
+    benchmark::DoNotOptimize(result);
     i = (i + 1) % kRing;
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+/// The whole ring per iteration, as one stack: solve(outputs) fills outputs; time per pose.
+template <typename T, typename Solve>
+void stack(benchmark::State& state, std::size_t outputs, Solve solve) {
+  std::vector<T> out(outputs);
+  std::vector<char> is_ls(outputs);
+  for (auto _ : state) {
+    solve(out.data(), reinterpret_cast<bool*>(is_ls.data()));
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kRing);
+}
+
+template <typename T> void BM_sp1(benchmark::State& state) {
+  const auto& P = problems<T>();
+  ring(state, [&](int i) { return sp1(P.a[i], P.b[i], P.k[i]); });
 }
 
 template <typename T> void BM_sp3(benchmark::State& state) {
   const auto& P = problems<T>();
-  int i = 0;
-  for (auto _ : state) {
-    auto s = sp3(P.a[i], P.b[i], P.k[i], P.d[i] < 0 ? -P.d[i] : P.d[i]);
-    benchmark::DoNotOptimize(s);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
+  ring(state, [&](int i) { return sp3(P.a[i], P.b[i], P.k[i], P.d[i] < 0 ? -P.d[i] : P.d[i]); });
 }
 
 template <typename T> void BM_sp4(benchmark::State& state) {
   const auto& P = problems<T>();
-  int i = 0;
-  for (auto _ : state) {
-    auto s = sp4(P.a[i], P.b[i], P.k[i], P.d[i]);
-    benchmark::DoNotOptimize(s);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
+  ring(state, [&](int i) { return sp4(P.a[i], P.b[i], P.k[i], P.d[i]); });
+}
+
+template <typename T> void BM_fwdkin(benchmark::State& state) {
+  const auto& P = problems<T>();
+  ring(state, [&](int i) {
+    Vec6<T> q;
+    q << P.a[i], P.b[i];
+    return fwdkin(P.kin, q);
+  });
 }
 
 template <typename T> void BM_ur_ik(benchmark::State& state) {
   const auto& P = problems<T>();
   const URSolver<T> solver(P.kin);  // built once per arm, as a user would
-  int i = 0;
-  for (auto _ : state) {
-    auto Q = solver.solve(P.pose[i].R, P.pose[i].p);
-    benchmark::DoNotOptimize(Q);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-// The SIMD stack solver on the whole ring of poses per iteration: time per pose, all 8.
-template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
-  const auto& P = problems<T>();
-  const URStackSolver<T> solver(P.kin);
-  std::vector<T> R(9 * kRing), p(3 * kRing), Q(48 * kRing);
-  std::vector<char> is_ls(8 * kRing);
-  for (int i = 0; i < kRing; ++i) {
-    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = P.pose[i].R;
-    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = P.pose[i].p;
-  }
-  for (auto _ : state) {
-    solver.solve(kRing, R.data(), p.data(), Q.data(), reinterpret_cast<bool*>(is_ls.data()));
-    benchmark::DoNotOptimize(Q.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * kRing);
-}
-
-// One branch of every pose of the ring, in SIMD lanes: time per pose.
-template <typename T> void BM_ur_ik_branch_stack(benchmark::State& state) {
-  const auto& P = problems<T>();
-  const URStackSolver<T> solver(P.kin);
-  std::vector<T> R(9 * kRing), p(3 * kRing), Q(6 * kRing);
-  std::vector<char> is_ls(kRing);
-  for (int i = 0; i < kRing; ++i) {
-    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = P.pose[i].R;
-    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = P.pose[i].p;
-  }
-  int branch = 0;
-  for (auto _ : state) {
-    solver.solve_branch(kRing, R.data(), p.data(), branch, Q.data(),
-                        reinterpret_cast<bool*>(is_ls.data()));
-    benchmark::DoNotOptimize(Q.data());
-    benchmark::ClobberMemory();
-    branch = (branch + 1) % 8;
-  }
-  state.SetItemsProcessed(state.iterations() * kRing);
+  ring(state, [&](int i) { return solver.solve(P.pose[i].R, P.pose[i].p); });
 }
 
 template <typename T> void BM_ur_ik_branch(benchmark::State& state) {
   const auto& P = problems<T>();
   const URSolver<T> solver(P.kin);
-  int i = 0;
-  for (auto _ : state) {
-    auto q = solver.solve_branch(P.pose[i].R, P.pose[i].p, i % 8);  // every branch in turn
-    benchmark::DoNotOptimize(q);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
+  // Every branch in turn.
+  ring(state, [&](int i) { return solver.solve_branch(P.pose[i].R, P.pose[i].p, i % 8); });
 }
 
-template <typename T> void BM_fwdkin(benchmark::State& state) {
+// The SIMD stack solver, all 8 solutions of every pose of the ring.
+template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
   const auto& P = problems<T>();
-  int i = 0;
-  Vec6<T> q;
-  for (auto _ : state) {
-    q << P.a[i], P.b[i];
-    auto X = fwdkin(P.kin, q);
-    benchmark::DoNotOptimize(X);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
+  const URStackSolver<T> solver(P.kin);
+  stack<T>(state, 48 * kRing, [&](T* Q, bool* is_ls) {
+    solver.solve(kRing, P.R_rows.data(), P.p_rows.data(), Q, is_ls);
+  });
+}
+
+// One branch of every pose of the ring, in SIMD lanes, the branch changing each iteration.
+template <typename T> void BM_ur_ik_branch_stack(benchmark::State& state) {
+  const auto& P = problems<T>();
+  const URStackSolver<T> solver(P.kin);
+  int branch = 0;
+  stack<T>(state, 6 * kRing, [&](T* Q, bool* is_ls) {
+    solver.solve_branch(kRing, P.R_rows.data(), P.p_rows.data(), branch, Q, is_ls);
+    branch = (branch + 1) % 8;
+  });
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
         if "gap" in ours:
             for name, b in by_solver.items():  # no orientation-keeping answer beats the gap
                 if b["kept_orientation"]:
-                    assert b["best_over_gap"]["max"] >= b["best_over_gap"]["median"] >= 1 - 1e-9
+                    assert b["best_over_gap"]["min"] >= 1 - 1e-9, (set_name, name)
             assert ours["kept_orientation"] == ours["poses"]
         else:
             assert ours["valid"] == ours["poses"], set_name

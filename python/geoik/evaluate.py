@@ -71,12 +71,12 @@ def _summary(x):
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     if x.size == 0:
-        return {"median": None, "p95": None, "max": None}
-    return {"median": float(np.median(x)), "p95": float(np.percentile(x, 95)),
-            "max": float(x.max())}
+        return {"min": None, "median": None, "p95": None, "max": None}
+    return {"min": float(x.min()), "median": float(np.median(x)),
+            "p95": float(np.percentile(x, 95)), "max": float(x.max())}
 
 
-def _errors(robot, R, p, Q, flagged, returned):
+def _errors(robot, R, p, Q, returned):
     pos, ori = metrics.pose_errors(robot.fk, Q, R, p)
     err = np.fmax(pos, ori)
     finite = returned & np.all(np.isfinite(Q), axis=-1)
@@ -87,7 +87,7 @@ def accuracy(robot, solver, q):
     """Round trip on generating joint vectors q (N, 6). Returns (summary dict, raw arrays)."""
     R, p = robot.fk(q)
     Q, flagged, returned = solver.solve(R, p)
-    pos, ori, err, finite = _errors(robot, R, p, Q, flagged, returned)
+    pos, ori, err, finite = _errors(robot, R, p, Q, returned)
     _, joint = metrics.closest(np.where(finite[..., None], Q, np.nan), q)
     claims = finite & ~flagged
     raw = {"joint": joint, "position": pos[claims], "orientation": ori[claims]}
@@ -106,7 +106,7 @@ def accuracy(robot, solver, q):
 def boundary(robot, solver, s):
     """Behaviour on one PoseSet (singular, or beyond the reach when s.q is None)."""
     Q, flagged, returned = solver.solve(s.R, s.p)
-    pos, ori, err, finite = _errors(robot, s.R, s.p, Q, flagged, returned)
+    pos, ori, err, finite = _errors(robot, s.R, s.p, Q, returned)
     claims = finite & ~flagged
     out = {
         "poses": int(len(s.p)),

@@ -3,13 +3,7 @@
 import numpy as np
 
 from . import _validate as v
-
-
-def _rodrigues(k, theta):
-    """R(k, theta) for a stack of angles: (...,) -> (..., 3, 3), k a unit 3-vector."""
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    s, c = np.sin(theta)[..., None, None], np.cos(theta)[..., None, None]
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
+from .kinematics import rot_stack
 
 
 def frames(kin, q):
@@ -22,7 +16,7 @@ def frames(kin, q):
     for i in range(6):
         h_out.append(R @ kin.H[:, i])
         p_out.append(p)
-        R = R @ _rodrigues(kin.H[:, i], q[..., i])
+        R = R @ rot_stack(kin.H[:, i], q[..., i])
         p = p + R @ kin.P[:, i + 1]
     return np.stack(h_out, axis=-2), np.stack(p_out, axis=-2), p
 

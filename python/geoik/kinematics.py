@@ -11,6 +11,16 @@ def rot(k, theta):
     return _core.rot(v.unit(v.fixed(k, "k", (3,)), "k"), v.scalar(theta, "theta"))
 
 
+def rot_stack(k, theta):
+    """R(k, theta) in NumPy for one angle or a stack: theta (...,) -> (..., 3, 3), k a unit
+    3-vector (Rodrigues' formula). For the evaluation's and the Python layer's own use; rot
+    is the checked, compiled one."""
+    k = np.asarray(k, dtype=float)
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    s, c = np.sin(theta)[..., None, None], np.cos(theta)[..., None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
 class Kinematics:
     """Product-of-exponentials kinematics of a 6R arm, in the base frame at q = 0.
 

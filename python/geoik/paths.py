@@ -5,15 +5,10 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import _pose_input as pose_in
 from . import _validate as v
 from .metrics import wrapped
 from .poses import matrix_to_rotvec, rotvec_to_matrix, transform
-
-
-def _pose(T, name):
-    T = v.fixed(T, name, (4, 4))
-    v.rotations(np.ascontiguousarray(T[None, :3, :3]), f"{name}[:3, :3]")
-    return T
 
 
 def _slerp(R0, R1, s):
@@ -25,7 +20,7 @@ def _slerp(R0, R1, s):
 def line(T0, T1, n):
     """n poses (n, 4, 4) from T0 to T1: the position along the straight segment, the
     orientation along the shortest rotation, both at uniform steps."""
-    T0, T1 = _pose(T0, "T0"), _pose(T1, "T1")
+    T0, T1 = pose_in.transform(T0, "T0"), pose_in.transform(T1, "T1")
     if int(n) != n or n < 2:
         raise ValueError(f"`n` must be an integer >= 2, got {n!r}")
     s = np.linspace(0.0, 1.0, int(n))
@@ -37,7 +32,7 @@ def arc(T0, T1, via, n):
     """n poses (n, 4, 4) from T0 to T1 whose positions follow the circle through T0's
     position, `via` (3,) and T1's position, at uniform steps of angle; orientation as in
     line. ValueError if the three points are (nearly) on a line."""
-    T0, T1 = _pose(T0, "T0"), _pose(T1, "T1")
+    T0, T1 = pose_in.transform(T0, "T0"), pose_in.transform(T1, "T1")
     via = v.fixed(via, "via", (3,))
     if int(n) != n or n < 2:
         raise ValueError(f"`n` must be an integer >= 2, got {n!r}")

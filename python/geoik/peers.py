@@ -24,6 +24,8 @@ import importlib.metadata
 
 import numpy as np
 
+from .poses import transform
+
 
 class Peer:
     """A peer solver bound to one robot. Subclasses set `name` and `package`."""
@@ -54,12 +56,6 @@ class Peer:
         return worst
 
 
-def _homogeneous(R, p):
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, p
-    return T
-
-
 class EAIK(Peer):
     name, package = "EAIK", "eaik"
 
@@ -69,13 +65,12 @@ class EAIK(Peer):
         self._robot = HPRobot(robot.kin.H.T, robot.kin.P.T)
 
     def ik(self, R, p):
-        s = self._robot.IK(_homogeneous(R @ self.R_6T.T, p))
+        s = self._robot.IK(transform(R @ self.R_6T.T, p))
         return np.asarray(s.Q, dtype=float).reshape(-1, 6), np.asarray(s.is_LS, dtype=bool)
 
     def ik_batch(self, R, p, threads=1):
         """EAIK's own batched call (C++ threads); returns the list of its solutions."""
-        T = np.stack([_homogeneous(R[i] @ self.R_6T.T, p[i]) for i in range(len(p))])
-        return self._robot.IK_batched(T, threads)
+        return self._robot.IK_batched(transform(R @ self.R_6T.T, p), threads)
 
     def fk(self, q):
         T = self._robot.fwdKin(np.asarray(q, dtype=float))
@@ -112,7 +107,7 @@ class URAnalyticIK(Peer):
         self._model = model
 
     def ik(self, R, p):
-        sols = self._model.inverse_kinematics(_homogeneous(R, p))
+        sols = self._model.inverse_kinematics(transform(R, p))
         return np.array(sols, dtype=float).reshape(-1, 6), None
 
     def fk(self, q):

@@ -15,6 +15,7 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
+from .kinematics import rot_stack
 from .subproblems import sp1, sp4
 
 
@@ -24,13 +25,6 @@ class PoseSet(NamedTuple):
     p: np.ndarray            # (N, 3)
     q: Optional[np.ndarray]  # (N, 6) joints that reach the pose exactly, or None if unreachable
     gap: float = 0.0         # metres beyond the reach (beyond sets only)
-
-
-def _rot(k, theta):
-    """Rotations about the unit axis k by each theta: (N,) -> (N, 3, 3)."""
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    s, c = np.sin(theta)[:, None, None], np.cos(theta)[:, None, None]
-    return np.eye(3) + s * K + (1 - c) * (K @ K)
 
 
 def _elbow_stretch(kin):
@@ -70,7 +64,7 @@ def shoulder(robot, n, rng):
     H, P = robot.kin.H, robot.kin.P
     h1, h2 = H[:, 0], H[:, 1]
     q = _uniform(rng, n)
-    R_23, R_24 = _rot(h2, q[:, 2]), _rot(h2, q[:, 2] + q[:, 3])
+    R_23, R_24 = rot_stack(h2, q[:, 2]), rot_stack(h2, q[:, 2] + q[:, 3])
     u = P[:, 2] + R_23 @ P[:, 3] + R_24 @ P[:, 4]
     normal = np.cross(h1, h2)
     normal /= np.linalg.norm(normal)
@@ -95,7 +89,7 @@ def beyond(robot, n, rng, gap):
     h1, h2 = H[:, 0], H[:, 1]
     q = _uniform(rng, n)
     q[:, 2] = _elbow_stretch(robot.kin)
-    arm = P[:, 2] + _rot(h2, q[:1, 2])[0] @ P[:, 3]           # joint 2 -> joint 4, frame 2
+    arm = P[:, 2] + rot_stack(h2, q[0, 2]) @ P[:, 3]  # joint 2 -> joint 4, in frame 2
     q[:, 3] = sp1(P[:, 4], arm, h2)[0] - q[:, 2]               # p_45 turned along the arm
     R, p = robot.fk(q)
     w = p - np.einsum("nij,j->ni", R @ robot.kin.R_6T.T, P[:, 6])  # wrist centres

@@ -22,6 +22,13 @@ def _table(header, rows):
     return lines
 
 
+def _accuracy_row(name, a):
+    return [name, f"{a['success']:.2%}", f"{a['solutions_per_pose']:.2f}",
+            _e(a["joint"]["median"]), _e(a["joint"]["p95"]), _e(a["joint"]["max"]),
+            _e(a["position"]["median"]), _e(a["position"]["max"]),
+            _e(a["orientation"]["median"]), _e(a["orientation"]["max"]), a["wrong"], a["nan"]]
+
+
 def markdown(res, plots=()):
     m = res["machine"]
     out = [f"# geoik evaluation: {res['robot']}", "",
@@ -53,23 +60,12 @@ def markdown(res, plots=()):
             f"< {tol['success']:g} rad). Position and orientation error: every solution that "
             f"claims to be exact, by geoik's forward kinematics. Wrong: claims exact but misses "
             f"the pose by more than {tol['valid']:g}.", ""]
-    rows = []
-    for name, a in res["accuracy"].items():
-        rows.append([name, f"{a['success']:.2%}", f"{a['solutions_per_pose']:.2f}",
-                     _e(a["joint"]["median"]), _e(a["joint"]["p95"]), _e(a["joint"]["max"]),
-                     _e(a["position"]["median"]), _e(a["position"]["max"]),
-                     _e(a["orientation"]["median"]), _e(a["orientation"]["max"]),
-                     a["wrong"], a["nan"]])
     header = ["solver", "success", "sol/pose", "joint med", "joint p95", "joint max",
               "pos med (m)", "pos max", "ori med (rad)", "ori max", "wrong", "NaN"]
-    out += _table(header, rows)
+    out += _table(header, [_accuracy_row(name, a) for name, a in res["accuracy"].items()])
     out += ["", "geoik on every preset (same joint vectors):", ""]
     out += _table(["robot"] + header[1:],
-                  [[name, f"{a['success']:.2%}", f"{a['solutions_per_pose']:.2f}",
-                    _e(a["joint"]["median"]), _e(a["joint"]["p95"]), _e(a["joint"]["max"]),
-                    _e(a["position"]["median"]), _e(a["position"]["max"]),
-                    _e(a["orientation"]["median"]), _e(a["orientation"]["max"]),
-                    a["wrong"], a["nan"]] for name, a in res["presets"].items()])
+                  [_accuracy_row(name, a) for name, a in res["presets"].items()])
 
     out += ["", "## Singular and unreachable poses", "",
             f"Valid: some solution reproduces the pose within {tol['valid']:g} m and rad. "

@@ -8,13 +8,9 @@ values of q14 and lets ik_closest take the member nearest the seed.
 
 import numpy as np
 
+from .kinematics import rot_stack
 from .metrics import wrapped
 from .subproblems import sp1, sp3
-
-
-def _rot(k, theta):
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K)
 
 
 def family_member(kin, R_0T, p_0T, q_ref, q14):
@@ -25,14 +21,14 @@ def family_member(kin, R_0T, p_0T, q_ref, q14):
     h1, h2, h5, h6 = H[:, 0], H[:, 1], H[:, 4], H[:, 5]
     R_06 = R_0T @ kin.R_6T.T
     p_06 = p_0T - P[:, 0] - R_06 @ P[:, 6]
-    R_10 = _rot(h1, q_ref[0]).T
-    d = R_10 @ p_06 - _rot(h2, q14) @ P[:, 4]
+    R_10 = rot_stack(h1, q_ref[0]).T
+    d = R_10 @ p_06 - rot_stack(h2, q14) @ P[:, 4]
     roots, is_ls = sp3(-P[:, 3], P[:, 2], h2, float(np.linalg.norm(d)))
     if is_ls:
         return None
     q3 = roots[int(np.argmin(np.abs(wrapped(roots - q_ref[2]))))]
-    q2, _ = sp1(P[:, 2] + _rot(h2, q3) @ P[:, 3], d, h2)
-    R_15 = _rot(h2, q14) @ _rot(h5, q_ref[4])
+    q2, _ = sp1(P[:, 2] + rot_stack(h2, q3) @ P[:, 3], d, h2)
+    R_15 = rot_stack(h2, q14) @ rot_stack(h5, q_ref[4])
     x = np.cross(h6, [1.0, 0, 0]) if abs(h6[0]) < 0.9 else np.cross(h6, [0, 1.0, 0])
     q6, _ = sp1(x, R_15.T @ R_10 @ R_06 @ x, h6)
     return np.array([q_ref[0], q2, q3, wrapped(q14 - q2 - q3), q_ref[4], q6])
@@ -42,7 +38,7 @@ def start_q14(kin, q_ref, q_seed):
     """q14 values aimed at the seed: its q2 + q3 + q4, and the q14 that keeps its q6
     (q14 + s q6 is fixed in the family, s = +-1 as h6 turned by q5 points along +-h2)."""
     h2, h5, h6 = kin.H[:, 1], kin.H[:, 4], kin.H[:, 5]
-    s = np.sign(h2 @ (_rot(h5, q_ref[4]) @ h6))
+    s = np.sign(h2 @ (rot_stack(h5, q_ref[4]) @ h6))
     q14_ref = q_ref[1] + q_ref[2] + q_ref[3]
     return [q_seed[1] + q_seed[2] + q_seed[3], q14_ref + s * (q_ref[5] - q_seed[5])]
 

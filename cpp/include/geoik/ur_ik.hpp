@@ -75,7 +75,8 @@ template <typename T> class URSolver {
     // q1: h2^T R(-h1, q1) p_06 = h2^T (p_23 + p_34 + p_45), in SP4 form a.(sin, cos) = b,
     // a_s = (h1 x h2).p_06, a_c = (h2 - (h1.h2) h1).p_06, b = b1 - (h1.h2)(h1.p_06).
     g1_s_ = h1_.cross(h2_);
-    g1_c_ = h2_ - h1_.dot(h2_) * h1_;
+    h12_ = h1_.dot(h2_);
+    g1_c_ = h2_ - h12_ * h1_;
     b1_ = h2_.dot(p_23_ + p_34_ + p_45_);
     // q5: h2^T R(h5, q5) h6 = a5_s s5 + a5_c c5 + (h2.h5)(h5.h6). When h5 is perpendicular to
     // h2 and h6 (every UR), |A| = 1 and the root offset xi = sqrt(1 - (h2.v)^2) equals
@@ -168,7 +169,7 @@ template <typename T> class URSolver {
     const Vec3<T> R_06_h6 = R_06 * h6_, R_06_x6 = R_06 * x6_;
     const T h1_p = h1_.dot(p_06);
     const auto q1 = detail::sp4_pairs(g1_s_.dot(p_06), g1_c_.dot(p_06),
-                                      b1_ - h1_.dot(h2_) * h1_p, fold_ * p_06.norm());
+                                      b1_ - h12_ * h1_p, fold_ * p_06.norm());
     for (int b1 = 0; b1 < 2; ++b1) {
       if (!wanted(2, b1)) continue;
       const CosSin<T> c1 = pick(q1, b1), c1_inv = c1.inverse();
@@ -177,8 +178,9 @@ template <typename T> class URSolver {
       const Vec3<T> p_16 = rotate(h1_, c1_inv, p_06);  // wrist centre seen from frame 1
       const Vec3<T> v = rotate(h1_, c1_inv, R_06_h6);  // = R_14 R_45 h6
       const Vec3<T> u = rotate(h1_, c1_inv, R_06_x6);  // = R_14 R_45 R_56 x6
+      const T h2xv2 = h2_.cross(v).squaredNorm();    // q5's root offset, and the singularity
       const auto q5 = wrist_perpendicular_
-                          ? detail::sp4_pairs_xi(a5_s_, a5_c_, h2_.dot(v), h2_.cross(v).norm())
+                          ? detail::sp4_pairs_xi(a5_s_, a5_c_, h2_.dot(v), std::sqrt(h2xv2))
                           : detail::sp4_pairs(a5_s_, a5_c_, h2_.dot(v) - b5_, eps_);
 
       for (int b5 = 0; b5 < 2; ++b5) {
@@ -192,7 +194,7 @@ template <typename T> class URSolver {
         // joint 4 is placed where the arm reaches it with the elbow mid-range, by
         // Subproblem 3: ||R_14 p_45 - p_16|| = r_mid, the two q5 branches taking its roots.
         const bool wrist_singular =
-            std::min(h2_.cross(w).squaredNorm(), h2_.cross(v).squaredNorm()) <= eps_ * eps_;
+            std::min(h2_.cross(w).squaredNorm(), h2xv2) <= eps_ * eps_;
         CosSin<T> c14 = wrist_singular ? CosSin<T>{} : detail::sp1_pair<T>(w, v, h2_);
         if (wrist_singular && solve_q3(p_16 - p_45_).is_ls[0])
           c14 = pick(detail::sp4_pairs<T>(
@@ -232,7 +234,7 @@ template <typename T> class URSolver {
 
   Kinematics<T> kin_;
   Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_;
-  T eps_, fold_, b1_, a5_s_, a5_c_, b5_, a3_s_, a3_c_, b3_, half_l2_, t3_, r_mid2_;
+  T eps_, fold_, b1_, h12_, a5_s_, a5_c_, b5_, a3_s_, a3_c_, b3_, half_l2_, t3_, r_mid2_;
   bool wrist_perpendicular_;
 };
 

@@ -73,8 +73,8 @@ template <typename T> class URStackSolver {
     const Pack excess = lanes::abs(b) - t;
     const Pack ls = lanes::less(zero, excess) & lanes::less(norm_A2, excess * excess);
     const Pack gap2 = norm_A2 - b * b;
-    const Pack xi = lanes::select(ls | lanes::less_equal(gap2, zero), zero,
-                                  lanes::sqrt(lanes::max(gap2, zero)));
+    // A least-squares lane has b^2 > |A|^2, so its xi is 0 too: its one root, twice.
+    const Pack xi = lanes::sqrt(lanes::max(gap2, zero));
     return roots_xi(a_s, a_c, b, xi, ls);
   }
   static Roots roots_xi(Pack a_s, Pack a_c, Pack b, Pack xi, Pack ls) {
@@ -131,7 +131,7 @@ template <typename T> class URStackSolver {
 
     const Pack h1_p = lanes::dot(s.h1_, p_06);
     const Roots q1 = sp4_lanes(lanes::dot(s.g1_s_, p_06), lanes::dot(s.g1_c_, p_06),
-                               s.b1_ - s.h1_.dot(s.h2_) * h1_p,
+                               s.b1_ - s.h12_ * h1_p,
                                s.fold_ * lanes::sqrt(lanes::squared_norm(p_06)));
     const Pack zero = Pack::all(T(0));
     const Vec3<T> h2xp45 = s.h2_.cross(s.p_45_);
@@ -143,13 +143,12 @@ template <typename T> class URStackSolver {
       const V3 v = lanes::rotate(s.h1_, c1_inv, R_06_h6);
       const V3 u = lanes::rotate(s.h1_, c1_inv, R_06_x6);
       const Pack h2_v = lanes::dot(s.h2_, v);
+      const Pack h2xv2 = lanes::squared_norm(lanes::cross(s.h2_, v));
       const Roots q5 =
           s.wrist_perpendicular_
-              ? roots_xi(Pack::all(s.a5_s_), Pack::all(s.a5_c_), h2_v,
-                         lanes::sqrt(lanes::squared_norm(lanes::cross(s.h2_, v))), zero)
+              ? roots_xi(Pack::all(s.a5_s_), Pack::all(s.a5_c_), h2_v, lanes::sqrt(h2xv2), zero)
               : sp4_lanes(Pack::all(s.a5_s_), Pack::all(s.a5_c_), h2_v - s.b5_,
                           Pack::all(s.eps_));
-      const Pack h2xv2 = lanes::squared_norm(lanes::cross(s.h2_, v));
 
       for (int b5 = 0; b5 < 2; ++b5) {
         if (!wanted(1, b5)) continue;
