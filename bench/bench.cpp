@@ -125,6 +125,42 @@ template <typename T> void BM_ur_ik_branch_stack(benchmark::State& state) {
   });
 }
 
+/// A UR5e as a factory calibration leaves it: its DH perturbed by 0.2 deg in alpha, 2 mm in
+/// a and d, 0.1 deg in the joint offsets (random, fixed seed), and poses of that exact model.
+struct Calibrated {
+  Kinematics<double> exact;
+  std::array<Pose<double>, kRing> pose;
+
+  Calibrated() {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> N(0.0, 1.0);
+    const double deg = 3.141592653589793 / 180, h = 90 * deg;
+    const robots::URDH& ur = *robots::find_ur("ur5e");
+    Vec6d alpha, a, d, theta;
+    alpha << h, 0, 0, h, -h, 0;
+    a << 0, ur.a2, ur.a3, 0, 0, 0;
+    d << ur.d1, 0, 0, ur.d4, ur.d5, ur.d6;
+    for (int j = 0; j < 6; ++j) {
+      alpha[j] += 0.2 * deg * N(rng), a[j] += 2e-3 * N(rng), d[j] += 2e-3 * N(rng);
+      theta[j] = 0.1 * deg * N(rng);
+    }
+    exact = dh_to_kin(alpha, a, d, theta);
+    std::uniform_real_distribution<double> U(-3.141592653589793, 3.141592653589793);
+    for (auto& X : pose) {
+      Vec6d q;
+      for (int j = 0; j < 6; ++j) q[j] = U(rng);
+      X = fwdkin(exact, q);
+    }
+  }
+};
+
+// All 8 solutions of a calibrated arm, each refined on its exact model to 1e-12.
+void BM_ur_ik_calibrated(benchmark::State& state) {
+  static const Calibrated C;
+  const CalibratedURSolver<double> solver(C.exact);
+  ring(state, [&](int i) { return solver.solve(C.pose[i].R, C.pose[i].p); });
+}
+
 }  // namespace
 
 BENCHMARK(BM_sp1<double>);
@@ -142,5 +178,6 @@ BENCHMARK(BM_ur_ik_branch<double>);
 BENCHMARK(BM_ur_ik_branch<float>);
 BENCHMARK(BM_ur_ik_branch_stack<double>);
 BENCHMARK(BM_ur_ik_branch_stack<float>);
+BENCHMARK(BM_ur_ik_calibrated);
 
 BENCHMARK_MAIN();

@@ -92,6 +92,56 @@ double orthonormality_error(const Mat3d& M) {
   return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
 }
 
+/// Runs solve_range(begin, end) over [0, n) on up to `threads` threads, each with at least
+/// min_chunk items and every chunk but the last starting on a multiple of align. A thread
+/// costs tens of microseconds to start, so small jobs stay on the caller's thread.
+template <typename F>
+void parallel_chunks(py::ssize_t n, int threads, py::ssize_t min_chunk, py::ssize_t align,
+                     const F& solve_range) {
+  const py::ssize_t k = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n / min_chunk));
+  const auto cut = [&](py::ssize_t t) { return t == k ? n : n * t / k / align * align; };
+  std::vector<std::thread> pool;
+  for (py::ssize_t t = 1; t < k; ++t) pool.emplace_back(solve_range, cut(t), cut(t + 1));
+  solve_range(0, cut(1));
+  for (auto& th : pool) th.join();
+}
+
+/// A one-pose argument of the fast paths: R a float64 (3, 3) array and p a float64 (3,)
+/// array, both finite, R a rotation within rotation_tol. False for anything else, which the
+/// Python layer then checks and answers with a clear error.
+bool one_pose(const py::handle& R_in, const py::handle& p_in, double rotation_tol, Mat3d& R_0T,
+              Vec3d& p_0T) {
+  if (!py::isinstance<py::array>(R_in) || !py::isinstance<py::array>(p_in)) return false;
+  const auto R = py::reinterpret_borrow<py::array>(R_in);
+  const auto p = py::reinterpret_borrow<py::array>(p_in);
+  const auto f64 = py::dtype::of<double>();
+  if (!R.dtype().is(f64) || !p.dtype().is(f64) || R.ndim() != 2 || R.shape(0) != 3 ||
+      R.shape(1) != 3 || p.ndim() != 1 || p.shape(0) != 3)
+    return false;
+  for (int i = 0; i < 3; ++i) {
+    p_0T[i] = *static_cast<const double*>(p.data(i));
+    for (int j = 0; j < 3; ++j) R_0T(i, j) = *static_cast<const double*>(R.data(i, j));
+  }
+  return p_0T.allFinite() && orthonormality_error(R_0T) <= rotation_tol &&
+         R_0T.determinant() > 0;
+}
+
+/// The pose-stack arguments of the ik methods, checked; mask holds valid's copy if given.
+const bool* stack_arguments(const Array& R, const Array& p, const py::object& valid, int threads,
+                            int branch,
+                            py::array_t<bool, py::array::c_style | py::array::forcecast>& mask) {
+  require_shape(R, {-1, 3, 3}, "R");
+  require_shape(p, {-1, 3}, "p");
+  if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
+  if (threads < 1) throw py::value_error("_core: threads must be at least 1");
+  if (branch > 7) throw py::value_error("_core: branch must be in [0, 8)");
+  if (valid.is_none()) return nullptr;
+  mask = valid.cast<py::array_t<bool, py::array::c_style | py::array::forcecast>>();
+  if (mask.ndim() != 1 || mask.shape(0) != R.shape(0))
+    throw py::value_error("_core: valid must have shape (N,)");
+  return mask.data();
+}
+
 /// A UR-form arm ready to solve stacks of poses: holds its geoik::URStackSolver.
 struct StackSolver {
   URStackSolver<double> stack;
@@ -102,22 +152,9 @@ struct StackSolver {
   /// branch in [0, 8) that solution alone, (q (6,), is_ls); None for anything else, which the
   /// Python layer then checks and answers with a clear error.
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
-    if (!py::isinstance<py::array>(R_in) || !py::isinstance<py::array>(p_in)) return py::none();
-    const auto R = py::reinterpret_borrow<py::array>(R_in);
-    const auto p = py::reinterpret_borrow<py::array>(p_in);
-    const auto f64 = py::dtype::of<double>();
-    if (!R.dtype().is(f64) || !p.dtype().is(f64) || R.ndim() != 2 || R.shape(0) != 3 ||
-        R.shape(1) != 3 || p.ndim() != 1 || p.shape(0) != 3)
-      return py::none();
     Mat3d R_0T;
     Vec3d p_0T;
-    for (int i = 0; i < 3; ++i) {
-      p_0T[i] = *static_cast<const double*>(p.data(i));
-      for (int j = 0; j < 3; ++j) R_0T(i, j) = *static_cast<const double*>(R.data(i, j));
-    }
-    if (!p_0T.allFinite() || !(orthonormality_error(R_0T) <= rotation_tol) ||
-        !(R_0T.determinant() > 0))
-      return py::none();
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
     if (branch >= 0) {
       const auto one = stack.scalar().solve_branch(R_0T, p_0T, branch);
       Array q(6);
@@ -140,19 +177,9 @@ struct StackSolver {
   /// and flagged least-squares. Outputs are allocated once, inputs are read in place.
   py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
                int branch) const {
-    require_shape(R, {-1, 3, 3}, "R");
-    require_shape(p, {-1, 3}, "p");
-    if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
-    if (threads < 1) throw py::value_error("_core: threads must be at least 1");
-    const py::ssize_t n = R.shape(0);
     py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
-    if (!valid.is_none()) {
-      mask = valid.cast<py::array_t<bool, py::array::c_style | py::array::forcecast>>();
-      if (mask.ndim() != 1 || mask.shape(0) != n)
-        throw py::value_error("_core: valid must have shape (N,)");
-    }
-    if (branch > 7) throw py::value_error("_core: branch must be in [0, 8)");
-    const bool* ok = valid.is_none() ? nullptr : mask.data();
+    const bool* ok = stack_arguments(R, p, valid, threads, branch, mask);
+    const py::ssize_t n = R.shape(0);
     const int rows = branch < 0 ? 8 : 1;  // solutions per pose
     Array Q = branch < 0 ? Array({n, py::ssize_t(8), py::ssize_t(6)}) : Array({n, py::ssize_t(6)});
     py::array_t<bool> is_ls = branch < 0 ? py::array_t<bool>({n, py::ssize_t(8)})
@@ -199,16 +226,96 @@ struct StackSolver {
     };
     {
       py::gil_scoped_release release;
-      // A thread costs tens of microseconds to start: give each at least 4096 poses, in
-      // chunks that start on a multiple of W.
-      const py::ssize_t k = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n / 4096));
-      const auto cut = [&](py::ssize_t t) { return t == k ? n : n * t / k / W * W; };
-      std::vector<std::thread> pool;
-      for (py::ssize_t t = 1; t < k; ++t) pool.emplace_back(solve_range, cut(t), cut(t + 1));
-      solve_range(0, cut(1));
-      for (auto& th : pool) th.join();
+      parallel_chunks(n, threads, 4096, W, solve_range);
     }
     return py::make_tuple(Q, is_ls);
+  }
+};
+
+/// A calibrated arm (CalibratedURSolver): the same ik and ik_one as StackSolver, and
+/// ik_refined with the per-solution figures.
+struct CalibratedSolver {
+  CalibratedURSolver<double> solver;
+  double rotation_tol;
+
+  py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    if (branch >= 0) {
+      const auto one = solver.solve_branch(R_0T, p_0T, branch);
+      Array q(6);
+      Eigen::Map<Vec6d>(q.mutable_data()) = one.first.q;
+      return py::make_tuple(q, py::bool_(one.second));
+    }
+    const auto sol = solver.solve(R_0T, p_0T);
+    Array Q({8, 6});
+    py::array_t<bool> is_ls(8);
+    for (int j = 0; j < 8; ++j) {
+      Eigen::Map<Vec6d>(Q.mutable_data() + 6 * j) = sol.sol[j].q;
+      is_ls.mutable_data()[j] = sol.is_ls[j];
+    }
+    return py::make_tuple(Q, is_ls);
+  }
+
+  py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
+               int branch) const {
+    const py::tuple all = ik_refined(R, p, valid, threads, branch);
+    return py::make_tuple(all[0], all[1]);
+  }
+
+  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls, position_error, orientation_error,
+  /// iterations, converged (N, 8); for a branch in [0, 8) only that solution, (N, 6) and (N,).
+  /// Invalid poses (valid[i] false) get NaN rows and errors, flagged, 0 iterations.
+  py::tuple ik_refined(const Array& R, const Array& p, const py::object& valid, int threads,
+                       int branch) const {
+    py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
+    const bool* ok = stack_arguments(R, p, valid, threads, branch, mask);
+    const py::ssize_t n = R.shape(0);
+    const int rows = branch < 0 ? 8 : 1;
+    const auto shape = [&](bool with_q) {
+      std::vector<py::ssize_t> s{n};
+      if (branch < 0) s.push_back(8);
+      if (with_q) s.push_back(6);
+      return s;
+    };
+    Array Q(shape(true)), pos(shape(false)), ori(shape(false));
+    py::array_t<bool> is_ls(shape(false)), converged(shape(false));
+    py::array_t<int> iterations(shape(false));
+    const double *R_in = R.data(), *p_in = p.data();
+    double *Q_out = Q.mutable_data(), *pos_out = pos.mutable_data(),
+           *ori_out = ori.mutable_data();
+    bool *ls_out = is_ls.mutable_data(), *conv_out = converged.mutable_data();
+    int* it_out = iterations.mutable_data();
+    const auto put = [&](py::ssize_t k, const Refinement<double>& r, bool flagged) {
+      Eigen::Map<Vec6d>(Q_out + 6 * k) = r.q;
+      pos_out[k] = r.position_error, ori_out[k] = r.orientation_error;
+      it_out[k] = r.iterations, conv_out[k] = r.converged, ls_out[k] = flagged;
+    };
+    const auto solve_range = [&](py::ssize_t begin, py::ssize_t end) {
+      const double nan = std::nan("");
+      const Refinement<double> none{Vec6d::Constant(nan), nan, nan, 0, false};
+      for (py::ssize_t i = begin; i < end; ++i) {
+        if (ok && !ok[i]) {
+          for (int j = 0; j < rows; ++j) put(rows * i + j, none, true);
+          continue;
+        }
+        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
+        const Vec3d p_0T(p_in + 3 * i);
+        if (branch >= 0) {
+          const auto one = solver.solve_branch(R_0T, p_0T, branch);
+          put(i, one.first, one.second);
+          continue;
+        }
+        const auto sol = solver.solve(R_0T, p_0T);
+        for (int j = 0; j < 8; ++j) put(8 * i + j, sol.sol[j], sol.is_ls[j]);
+      }
+    };
+    {
+      py::gil_scoped_release release;
+      parallel_chunks(n, threads, 16, 1, solve_range);  // ~10 us a pose
+    }
+    return py::make_tuple(Q, is_ls, pos, ori, iterations, converged);
   }
 };
 
@@ -333,6 +440,18 @@ PYBIND11_MODULE(_core, m) {
     }
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol_angle"), py::arg("tol_length"));
 
+  m.def("nearest_ur_model", [](const Array& H, const Array& P, const Array& R_6T, double tol) {
+    try {
+      return to_numpy(nearest_ur_model(kinematics(H, P, R_6T), tol));
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol"));
+
+  m.def("compact", [](const Array& H, const Array& P, const Array& R_6T) {
+    return to_numpy(compact(kinematics(H, P, R_6T)));
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"));
+
   m.def("is_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
                          double tol_length) {
     return is_ur_form(kinematics(H, P, R_6T), tol_angle, tol_length);
@@ -373,4 +492,26 @@ PYBIND11_MODULE(_core, m) {
       .def("ik_one", &StackSolver::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
       .def("ik", &StackSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
            py::arg("threads") = 1, py::arg("branch") = -1);
+
+  py::class_<CalibratedSolver>(m, "CalibratedSolver")
+      .def(py::init([](const Array& H, const Array& P, const Array& R_6T, const Array& H_n,
+                       const Array& P_n, const Array& R_6T_n, double rotation_tol, double tol_p,
+                       double tol_R, int max_iterations, int corrections, double singular_band,
+                       double same_tol) {
+             const CalibratedOptions<double> options{tol_p, tol_R, max_iterations, corrections,
+                                                     singular_band, same_tol};
+             return CalibratedSolver{
+                 CalibratedURSolver<double>(kinematics(H, P, R_6T), kinematics(H_n, P_n, R_6T_n),
+                                            options),
+                 rotation_tol};
+           }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("H_nominal"),
+           py::arg("P_nominal"), py::arg("R_6T_nominal"), py::arg("rotation_tol"),
+           py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"), py::arg("corrections"),
+           py::arg("singular_band"), py::arg("same_tol"))
+      .def("ik_one", &CalibratedSolver::ik_one, py::arg("R"), py::arg("p"),
+           py::arg("branch") = -1)
+      .def("ik", &CalibratedSolver::ik, py::arg("R"), py::arg("p"),
+           py::arg("valid") = py::none(), py::arg("threads") = 1, py::arg("branch") = -1)
+      .def("ik_refined", &CalibratedSolver::ik_refined, py::arg("R"), py::arg("p"),
+           py::arg("valid") = py::none(), py::arg("threads") = 1, py::arg("branch") = -1);
 }

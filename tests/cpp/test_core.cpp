@@ -36,6 +36,12 @@ template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, cons
                                    Vec6d, double, double, int);
 template class URStackSolver<float>;
 template class URStackSolver<double>;
+template class CalibratedURSolver<float>;
+template class CalibratedURSolver<double>;
+template Kinematics<float> nearest_ur_model(const Kinematics<float>&, float);
+template Kinematics<double> nearest_ur_model(const Kinematics<double>&, double);
+template SingularMeasures<float> singular_measures(const Kinematics<float>&, const Vec6f&);
+template SingularMeasures<double> singular_measures(const Kinematics<double>&, const Vec6d&);
 template Kinematics<float> to_ur_form(const Kinematics<float>&, float, float);
 template Kinematics<double> to_ur_form(const Kinematics<double>&, double, double);
 template Kinematics<float> dh_to_kin(const Vec6f&, const Vec6f&, const Vec6f&, const Vec6f&);
@@ -90,6 +96,9 @@ template <typename T> void test_no_malloc() {
   sink = sink + fwdkin(kin, q).p[0];
   sink = sink + refine(kin, X.R, X.p, q, T(1e-5), T(1e-5)).q[0];
   sink = sink + URSolver<T>(kin).solve_branch(X.R, X.p, 3).first[0];
+  const CalibratedURSolver<T> calibrated(kin, kin);
+  sink = sink + calibrated.solve(X.R, X.p).sol[5].q[0];
+  sink = sink + calibrated.solve_branch(X.R, X.p, 2).first.q[0];
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(sink == sink, "a solve returned NaN");
 }
@@ -208,6 +217,76 @@ void test_refine() {
   std::printf("refine: at most %d iterations from 0.01 rad off\n", worst_it);
 }
 
+// A calibrated UR5e (DH perturbed by 0.2 deg in alpha, 2 mm in a and d, 0.1 deg offsets):
+// every solution not flagged reproduces the pose on the exact model to 1e-12, no two of them
+// coincide, and the generating q is among them for at least 99% of poses (the others lie
+// near singularities, where the exact model's solutions need not follow the nominal branches).
+void test_calibrated() {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const double deg = 3.141592653589793 / 180, h = 90 * deg;
+  Vec6d alpha, a, d, theta;
+  alpha << h, 0, 0, h, -h, 0;
+  a << 0, -0.425, -0.3922, 0, 0, 0;
+  d << 0.1625, 0, 0, 0.1333, 0.0997, 0.0996;
+  for (int j = 0; j < 6; ++j) {
+    alpha[j] += 0.2 * deg * N(rng), a[j] += 2e-3 * N(rng), d[j] += 2e-3 * N(rng);
+    theta[j] = 0.1 * deg * N(rng);
+  }
+  const Kinematics<double> exact = dh_to_kin(alpha, a, d, theta);
+  const CalibratedURSolver<double> solver(exact);
+  const int n = 1000;
+  int found = 0;
+  for (int c = 0; c < n; ++c) {
+    const Vec6d q = random_q<double>(rng);
+    const Pose<double> X = fwdkin(exact, q);
+    const auto sol = solver.solve(X.R, X.p);
+    bool hit = false;
+    for (int i = 0; i < 8; ++i) {
+      if (sol.is_ls[i]) continue;
+      const Pose<double> Y = fwdkin(exact, sol.sol[i].q);
+      CHECK((Y.p - X.p).norm() <= 1e-12 && sol.sol[i].converged, "case %d branch %d: %g m", c,
+            i, (Y.p - X.p).norm());
+      double e = 0;
+      for (int j = 0; j < 6; ++j) e = std::max(e, std::abs(wrap_to_pi(sol.sol[i].q[j] - q[j])));
+      hit = hit || e < 1e-9;
+      for (int k = 0; k < i; ++k) {
+        double gap = 0;
+        for (int j = 0; j < 6; ++j)
+          gap = std::max(gap, std::abs(wrap_to_pi(sol.sol[i].q[j] - sol.sol[k].q[j])));
+        CHECK(sol.is_ls[k] || gap >= 1e-7, "case %d: branches %d and %d coincide", c, k, i);
+      }
+    }
+    found += hit;
+  }
+  CHECK(found >= 0.99 * n, "generating q found for %d of %d poses", found, n);
+  std::printf("calibrated: generating q found for %d of %d poses\n", found, n);
+}
+
+// The calibrated solver's branch check takes each branch's sides (the signs of its singular
+// measures) from one regular pose: they must hold at every pose, on every preset.
+void test_branch_sides() {
+  for (const auto& model : robots::ur_models) {
+    const Kinematics<double> kin = robots::ur_kin<double>(model);
+    const CalibratedURSolver<double> solver(kin, kin);
+    std::mt19937 rng(23);
+    int wrong = 0;
+    for (int c = 0; c < 2000; ++c) {
+      const Pose<double> X = fwdkin(kin, random_q<double>(rng));
+      const auto Q = ur_ik(kin, X.R, X.p);
+      for (int b = 0; b < 8; ++b) {
+        if (Q.is_ls[b]) continue;
+        const SingularMeasures<double> m = singular_measures(kin, Q[b]), side = solver.side(b);
+        const auto differs = [](double x, double y) { return std::abs(x) > 1e-9 && (x > 0) != (y > 0); };
+        wrong += differs(m.wrist, side.wrist) || differs(m.elbow, side.elbow) ||
+                 differs(m.shoulder, side.shoulder);
+      }
+    }
+    CHECK(wrong == 0, "%s: %d solutions on the other side of their branch", model.name.data(),
+          wrong);
+  }
+}
+
 // The seed's singular pose q = 0 (UR5e): all 8 solutions, q = 0 among the exact ones. The
 // elbow is at its fold there, where q3 moves as the square root of the rounding in the pose:
 // 3e-8 rad in double, 7e-4 in float (sqrt of each epsilon, times the arm's lengths).
@@ -267,6 +346,45 @@ template <typename T> void test_atan2(double max_ulp) {
         double(a[2]), double(a[3]), double(a[4]));
 }
 
+// sin and cos of 2^20 angles against long double: uniform in [-2pi, 2pi], within 1e-9 of
+// a multiple of pi/2 (where the reduction cancels most of x), and up to 100 rad.
+template <typename T> void test_sincos(double max_ulp) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  using A = Eigen::Array<T, 32, 1>;
+  const auto ulp_error = [](T value, long double ref) {
+    const T r = T(ref);
+    const double ulp = double(std::nextafter(std::abs(r), std::numeric_limits<T>::max()) -
+                              std::abs(r));
+    return double(std::abs(static_cast<long double>(value) - ref)) / ulp;
+  };
+  double worst = 0;
+  for (int batch = 0; batch < (1 << 15); ++batch) {
+    A x, s, c;
+    for (int j = 0; j < 32; ++j) {
+      double xx = 6.283185307179586 * U(rng);
+      switch ((batch + j) % 3) {
+        case 1: xx = std::round(4 * U(rng)) * 1.5707963267948966 + 1e-9 * U(rng); break;
+        case 2: xx = 100 * U(rng); break;
+      }
+      x[j] = T(xx);
+    }
+    sincos_array(x, s, c);
+    for (int j = 0; j < 32; ++j) {
+      const long double xl = static_cast<long double>(x[j]);
+      worst = std::max({worst, ulp_error(s[j], std::sin(xl)), ulp_error(c[j], std::cos(xl))});
+    }
+  }
+  CHECK(worst <= max_ulp, "sincos_array max error %.3f ulp", worst);
+  std::printf("sincos_array<%s>: max error %.2f ulp\n", sizeof(T) == 8 ? "double" : "float",
+              worst);
+  A x = A::Zero(), s, c;
+  x[1] = std::numeric_limits<T>::quiet_NaN(), x[2] = -T(0);
+  sincos_array(x, s, c);
+  CHECK(s[0] == T(0) && c[0] == T(1) && std::isnan(s[1]) && std::isnan(c[1]) && c[2] == T(1),
+        "special values: sin 0 = %g, cos 0 = %g", double(s[0]), double(c[0]));
+}
+
 // NaN in gives NaN out, never a number passed off as an answer.
 template <typename T> void test_nan() {
   const Kinematics<T> kin = robots::ur5e<T>();
@@ -306,10 +424,14 @@ int main() {
   test_stack<double>(1e-9);
   test_stack<float>(2e-2);
   test_refine();
+  test_calibrated();
+  test_branch_sides();
   test_branches<double>();
   test_branches<float>();
   test_atan2<double>(3.0);
   test_atan2<float>(3.0);
+  test_sincos<double>(2.0);
+  test_sincos<float>(2.0);
   test_presets_match_dh<double>(1e-14);
   test_presets_match_dh<float>(1e-5);
   std::printf("%d passed, %d failed\n", passes, failures);
