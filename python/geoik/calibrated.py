@@ -129,13 +129,18 @@ class _ExactHolder:
         return _ExactHolder(kin, self.limits)
 
 
-def from_dh(alpha, a, d, theta=None, name=None, limits=None):
-    """A robot from DH parameters, nominal or calibrated (as the UR controller reports them):
-    exactly UR-structured gives URRobot (the analytic solver alone), nearly gives
-    CalibratedURRobot (analytic start, then refinement on the exact model)."""
-    from .kinematics import dh_to_kin
-    kin = dh_to_kin(alpha, a, d, theta)
+def robot_from_kinematics(kin, name=None, limits=None):
+    """URRobot when kin is exactly UR-structured (the analytic solver alone), else
+    CalibratedURRobot when nearly (analytic start, then refinement on the exact model);
+    ValueError naming the failed condition when neither."""
     try:
         return URRobot(kin, name=name, limits=limits)
     except ValueError:
         return CalibratedURRobot(kin, name=name, limits=limits)
+
+
+def from_dh(alpha, a, d, theta=None, name=None, limits=None):
+    """A robot from DH parameters, nominal or calibrated (as the UR controller reports them):
+    see robot_from_kinematics."""
+    from .kinematics import dh_to_kin
+    return robot_from_kinematics(dh_to_kin(alpha, a, d, theta), name=name, limits=limits)

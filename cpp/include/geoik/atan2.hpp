@@ -18,7 +18,7 @@ template <typename T> struct PiParts {
 };
 
 /// atan(u) / u ~ P(u^2) for |u| <= tan(pi/8) (u^2 <= 0.1716): Chebyshev economisations of
-/// the Taylor series, made in exact rational arithmetic by scripts/fit_atan.py. Truncation
+/// the Taylor series, made in exact rational arithmetic by scripts/fit_series.py. Truncation
 /// error 4.5e-20 (double, 13 terms) and 6.1e-10 (float, 6 terms), far below half an ulp.
 template <typename T> struct AtanSeries;
 template <> struct AtanSeries<double> {
