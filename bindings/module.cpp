@@ -497,9 +497,9 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init([](const Array& H, const Array& P, const Array& R_6T, const Array& H_n,
                        const Array& P_n, const Array& R_6T_n, double rotation_tol, double tol_p,
                        double tol_R, int max_iterations, int corrections, double singular_band,
-                       double same_tol) {
+                       double same_tol, double fold_nudge) {
              const CalibratedOptions<double> options{tol_p, tol_R, max_iterations, corrections,
-                                                     singular_band, same_tol};
+                                                     singular_band, same_tol, fold_nudge};
              return CalibratedSolver{
                  CalibratedURSolver<double>(kinematics(H, P, R_6T), kinematics(H_n, P_n, R_6T_n),
                                             options),
@@ -507,7 +507,7 @@ PYBIND11_MODULE(_core, m) {
            }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("H_nominal"),
            py::arg("P_nominal"), py::arg("R_6T_nominal"), py::arg("rotation_tol"),
            py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"), py::arg("corrections"),
-           py::arg("singular_band"), py::arg("same_tol"))
+           py::arg("singular_band"), py::arg("same_tol"), py::arg("fold_nudge"))
       .def("ik_one", &CalibratedSolver::ik_one, py::arg("R"), py::arg("p"),
            py::arg("branch") = -1)
       .def("ik", &CalibratedSolver::ik, py::arg("R"), py::arg("p"),

@@ -1,40 +1,46 @@
-"""Calibrated (nearly UR-structured) arms: analytic start on the nearest UR model, then
-Levenberg-Marquardt on the exact model. Work in progress (issue 5): the figures below are
-what it achieves today, asserted so that a regression fails."""
+"""Calibrated (nearly UR-structured) arms: the nearest UR model's analytic branches carried to
+the exact model by pose correction, then Levenberg-Marquardt; and every real-arms feature
+(limits, nearest, paths, frames, branches, invalid poses, threads) on such an arm."""
 
 import numpy as np
 import pytest
 
 import geoik
-from geoik.calibrated import CalibratedURRobot
+from geoik import limits as lim
+from geoik import paths, posesets
+from geoik.calibrated import CalibratedURRobot, nominal_dh, perturbed_dh
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
 from helpers import random_q
 
-H = np.pi / 2
-ALPHA = np.array([H, 0, 0, H, -H, 0])
-A = np.array([0, -0.425, -0.3922, 0, 0, 0])  # UR5e
-D = np.array([0.1625, 0, 0, 0.1333, 0.0997, 0.0996])
+ALPHA, A, D = nominal_dh("ur5e")
 
 
 def calibration(seed):
     """UR5e DH perturbed as factory calibrations are: 0.2 deg, 2 mm, 0.1 deg offsets."""
-    rng = np.random.default_rng(seed)
-    return (ALPHA + np.deg2rad(rng.normal(scale=0.2, size=6)), A + rng.normal(scale=2e-3, size=6),
-            D + rng.normal(scale=2e-3, size=6), np.deg2rad(rng.normal(scale=0.1, size=6)))
+    return perturbed_dh("ur5e", np.random.default_rng(seed))
+
+
+def check_exact(robot, R, p, Q, is_ls):
+    """Every solution not flagged reproduces its pose on the exact model to 1e-12."""
+    assert np.isfinite(Q).all()
+    R_ik, p_ik = robot.fk(Q)
+    exact = ~is_ls
+    assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12
+    assert rotation_angle(R_ik, R[..., None, :, :])[exact].max() <= 1e-12
+
+
+def recovered(Q, is_ls, q, tol=1e-7):
+    """Per pose: is the generating q among the solutions not flagged?"""
+    return np.where(is_ls, np.inf, np.abs(wrapped(Q - q[:, None])).max(-1)).min(-1) < tol
 
 
 def check_round_trip(robot, n, seed, min_recovered):
     q = random_q(np.random.default_rng(seed), n)
     R, p = robot.fk(q)
     Q, is_ls = robot.ik(R, p)
-    assert np.isfinite(Q).all()
-    R_ik, p_ik = robot.fk(Q)
-    exact = ~is_ls
-    # Every solution not flagged reproduces the pose on the exact model.
-    assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() < 1e-12
-    assert rotation_angle(R_ik, R[:, None])[exact].max() < 1e-12
-    found = np.where(is_ls, np.inf, np.abs(wrapped(Q - q[:, None])).max(-1)).min(-1) < 1e-9
+    check_exact(robot, R, p, Q, is_ls)
+    found = recovered(Q, is_ls, q)
     assert found.mean() >= min_recovered, found.mean()
 
 
@@ -50,9 +56,9 @@ def test_calibrated_round_trip(seed):
     q = random_q(np.random.default_rng(60), 500)
     nominal = geoik.URRobot(robot.kin)
     assert np.linalg.norm(nominal.fk(q)[1] - robot.fk(q)[1], axis=-1).max() > 1e-3
-    # Measured: 97.5-98.1% of generating q among the converged solutions (2,000 poses,
-    # seeds 0-2); the rest sit near singularities, where LM stalls above 1e-12.
-    check_round_trip(robot, 1000, 61 + seed, 0.97)
+    # Measured: 99.35-99.7% of generating q among the solutions not flagged (2,000 poses,
+    # seeds 0-2); the rest lie near singularities (see calibrated_ik.hpp).
+    check_round_trip(robot, 1000, 61 + seed, 0.99)
 
 
 def test_near_parallel_axes_with_huge_dh_offsets():
@@ -62,7 +68,7 @@ def test_near_parallel_axes_with_huge_dh_offsets():
     robot = geoik.URRobot.from_dh(alpha, A, d)
     assert isinstance(robot, CalibratedURRobot)
     assert np.abs(robot.kin.P).max() < 1.0  # the nearest UR model has compact offsets
-    check_round_trip(robot, 500, 62, 0.97)
+    check_round_trip(robot, 500, 62, 0.99)
 
 
 def test_unreachable_poses_are_flagged():
@@ -80,7 +86,7 @@ def test_tool_on_a_calibrated_arm():
     tcp = robot.with_tool(T_tool)
     q = random_q(np.random.default_rng(64), 100)
     np.testing.assert_allclose(transform(*tcp.fk(q)), transform(*robot.fk(q)) @ T_tool, atol=1e-12)
-    check_round_trip(tcp, 300, 65, 0.95)
+    check_round_trip(tcp, 300, 65, 0.99)
 
 
 def test_an_arm_far_from_ur_structure_is_refused():
@@ -88,3 +94,129 @@ def test_an_arm_far_from_ur_structure_is_refused():
     alpha[1] = np.deg2rad(10)
     with pytest.raises(ValueError, match=r"not a nearly UR-style arm: axes 2, 3, 4 are"):
         geoik.URRobot.from_dh(alpha, A, D)
+
+
+def test_singular_sets_converge_or_are_flagged():
+    # Poses made at the nominal model's singular joints, on the exact model: next to the exact
+    # arm's singularities, where the solutions move fast with the pose. Never silently wrong.
+    robot = geoik.URRobot.from_dh(*calibration(5))
+    rng = np.random.default_rng(66)
+    for make, least in ((posesets.wrist, 0.2), (posesets.elbow, 0.97),
+                        (posesets.shoulder, 0.93)):
+        s = make(robot, 300, rng)
+        info = robot.ik_refined(s.R, s.p)
+        check_exact(robot, s.R, s.p, info.q, info.is_ls)
+        assert (info.converged | info.is_ls).all()
+        # Measured (generating q among the solutions, 1,000 poses, three calibrations): 98.6%
+        # elbow, 95.1% shoulder, and 44.5% wrist (24% on these 300 poses): at q5 = 0 on the
+        # exact arm many q are among the solutions that exist only because the nominal
+        # wrist families split (up to 16 for a general 6R), which no branch leads to. A seed
+        # or a path finds them (test_nearest_to_a_seed, test_path_through_the_wrist_...).
+        assert recovered(info.q, info.is_ls, s.q).mean() >= least, make.__name__
+
+
+def test_no_two_unflagged_solutions_coincide():
+    robot = geoik.URRobot.from_dh(*calibration(6))
+    q = random_q(np.random.default_rng(67), 1000)
+    Q, is_ls = robot.ik(*robot.fk(q))
+    gap = np.abs(wrapped(Q[:, :, None] - Q[:, None])).max(-1)
+    both = ~is_ls[:, :, None] & ~is_ls[:, None] & ~np.eye(8, dtype=bool)
+    assert gap[both].min() >= 1e-7
+
+
+def test_branches_threads_and_invalid_poses():
+    robot = geoik.URRobot.from_dh(*calibration(7))
+    q = random_q(np.random.default_rng(68), 300)
+    R, p = robot.fk(q)
+    sol = robot.ik(R, p)
+    for b in range(8):
+        # Alone, a branch has no twin to be parted from at a fold nor another to be a double
+        # of; where both answers are exact they are the same numbers.
+        one = robot.ik(R, p, branch=b)
+        check_exact(robot, R, p, one.q[:, None], one.is_ls[:, None])
+        both = ~one.is_ls & ~sol.is_ls[:, b]
+        assert both.mean() > 0.8
+        np.testing.assert_array_equal(one.q[both], sol.q[both, b])
+    two = robot.ik(R, p, threads=2)
+    np.testing.assert_array_equal(two.q, sol.q)
+    np.testing.assert_array_equal(two.is_ls, sol.is_ls)
+    np.testing.assert_array_equal(robot.ik(R[0], p[0]).q, sol.q[0])  # the one-pose path
+    bad = p.copy()
+    bad[3] = np.nan
+    out = robot.ik(R, bad, on_invalid="nan")
+    assert np.isnan(out.q[3]).all() and out.is_ls[3].all() and not out.valid[3]
+    keep = np.arange(len(p)) != 3
+    np.testing.assert_array_equal(out.q[keep], sol.q[keep])
+    with pytest.raises(ValueError, match=r"`p` must be finite, but p\[3, 0\] is nan"):
+        robot.ik(R, bad)
+
+
+def test_limits_and_every_variant():
+    limits = lim.preset_limits("ur5e")
+    robot = geoik.URRobot.from_dh(*calibration(9), limits=limits)
+    q = random_q(np.random.default_rng(69), 20)
+    for q_i in q:
+        R, p = robot.fk(q_i)
+        every = robot.ik_all(R, p)
+        assert lim.within(every.q, limits).all()
+        check_exact(robot, R, p, every.q[None], every.is_ls[None])
+        sol = robot.ik(R, p)
+        assert len(every.q) == sum(len(lim.variants(sol.q[b], limits))
+                                   for b in range(8) if not sol.is_ls[b])
+
+
+def test_nearest_to_a_seed():
+    robot = geoik.URRobot.from_dh(*calibration(10), limits=lim.preset_limits("ur5e"))
+    q = random_q(np.random.default_rng(70), 500)
+    R, p = robot.fk(q)
+    seed = q + np.random.default_rng(71).normal(scale=1e-3, size=q.shape)
+    choice = robot.ik_closest(R, p, q_seed=seed)
+    check_exact(robot, R, p, choice.q[:, None], choice.is_ls[:, None])
+    # Measured 99.6%: the seed's own solution wins wherever it was found.
+    assert (np.abs(wrapped(choice.q - q)).max(-1) < 1e-7).mean() >= 0.99
+    # Next to the singularities too, where no nominal branch may lead to the seed's own
+    # solution (measured: 99-100% of 300 poses per set, seed 1e-3 rad off every joint).
+    for make in (posesets.wrist, posesets.elbow, posesets.shoulder):
+        s = make(robot, 300, np.random.default_rng(72))
+        near = robot.ik_closest(s.R, s.p, q_seed=s.q + 1e-3)
+        check_exact(robot, s.R, s.p, near.q[:, None], near.is_ls[:, None])
+        assert (np.abs(wrapped(near.q - s.q)).max(-1) < 1e-7).mean() >= 0.98, make.__name__
+
+
+def test_path_on_a_calibrated_arm():
+    robot = geoik.URRobot.from_dh(*calibration(11))
+    q0 = np.array([0.4, -1.2, 1.4, -1.6, -1.5, 0.3])
+    q1 = np.array([1.4, -0.8, 0.9, -1.0, -1.2, 1.0])
+    T0, T1 = transform(*robot.fk(q0)), transform(*robot.fk(q1))
+    T = paths.line(T0, T1, 200)
+    R, p = T[:, :3, :3], T[:, :3, 3]
+    path = robot.ik_path(R, p, q0)
+    assert not path.is_ls.any() and len(path.branch_changes) == 0
+    check_exact(robot, R, p, path.q[:, None], path.is_ls[:, None])
+    np.testing.assert_allclose(path.q[0], q0, atol=1e-9)
+    # Continuous: a 200-step line moves no joint by more than a few hundredths of a radian.
+    assert np.abs(np.diff(path.q, axis=0)).max() < 0.05
+
+
+def test_base_on_a_calibrated_arm():
+    robot = geoik.URRobot.from_dh(*calibration(12))
+    T_base = transform(geoik.rot([1, 1, 0] / np.sqrt(2), 0.4), [0.5, -0.2, 0.8])
+    placed = robot.with_base(T_base)
+    q = random_q(np.random.default_rng(73), 100)
+    np.testing.assert_allclose(transform(*placed.fk(q)), T_base @ transform(*robot.fk(q)),
+                               atol=1e-12)
+    check_round_trip(placed, 300, 74, 0.99)
+
+
+def test_path_through_the_wrist_singularity_of_a_calibrated_arm():
+    # A joint-space line through q5 = 0: the path's poses are reached by the q that made
+    # them, and following them recovers those q (by continuation from the previous one).
+    robot = geoik.URRobot.from_dh(*calibration(13))
+    s = np.linspace(0, 1, 201)[:, None]
+    q_a = np.array([0.5, -1.1, 1.2, -0.8, 0.4, 0.3])
+    q_b = np.array([0.9, -0.9, 1.0, -0.5, -0.4, 1.1])
+    q = (1 - s) * q_a + s * q_b
+    R, p = robot.fk(q)
+    path = robot.ik_path(R, p, q_a)
+    assert not path.is_ls.any()
+    np.testing.assert_allclose(path.q, q, atol=1e-7)

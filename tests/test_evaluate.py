@@ -115,9 +115,19 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
             assert ours["valid"] == ours["poses"], set_name
     assert set(res["timing_python"]) >= {"geoik", "EAIK", "ik-geo", "NumPy reference"}
     assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
+    assert res["timing_cpp"]["ns"]["BM_ur_ik_calibrated"] > 0
+
+    cal = res["calibrated"]
+    ours = cal["geoik"]
+    assert ours["wrong"] == 0 and ours["nan"] == 0 and ours["found"] >= 0.95
+    assert ours["position"]["max"] <= 1e-12 and ours["orientation"]["max"] <= 1e-12
+    # An analytic solver that ignores the calibration misses the real arm by millimetres.
+    assert cal["nominal_analytic"]["position"]["median"] > 1e-4
+    assert all(s["wrong"] == 0 and s["position"]["max"] <= 1e-12 for s in cal["sets"].values())
 
     report = (tmp_path / "report.md").read_text()
     assert report.count("![") == 3 and "## Singular and unreachable poses" in report
+    assert "## Calibrated arm" in report
     import matplotlib.image
     for png in ("accuracy.png", "timing.png", "path.png"):
         image = matplotlib.image.imread(tmp_path / png)

@@ -13,8 +13,10 @@ import numpy as np
 from . import _core
 from . import _pose_input as pose_in
 from . import _validate as v
-from .kinematics import Kinematics, fwdkin
+from . import limits as lim
 from .jacobian import jacobian
+from .kinematics import Kinematics, fwdkin
+from .metrics import wrapped
 from .results import IKSolutions
 from .ur_robot import URRobot
 
@@ -23,6 +25,7 @@ MAX_ITERATIONS = 50     # Levenberg-Marquardt evaluations per branch
 CORRECTIONS = 2         # pose-correction steps of the nominal solver before refining
 SINGULAR_BAND = 0.01    # within this of a singularity a branch's side is not checked
 SAME_TOL = 1e-7         # rad: refined solutions closer than this are one solution
+FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold merged
 NEAR_UR_TOL = 0.05      # rad between the axes that should be parallel, m between lines
 
 
@@ -70,7 +73,7 @@ class CalibratedURRobot(URRobot):
         self._solver = _core.CalibratedSolver(exact.H, exact.P, exact.R_6T, n.H, n.P, n.R_6T,
                                               v.ROTATION_TOL, REFINE_TOL, REFINE_TOL,
                                               MAX_ITERATIONS, CORRECTIONS, SINGULAR_BAND,
-                                              SAME_TOL)
+                                              SAME_TOL, FOLD_NUDGE)
         self._ik_one = self._solver.ik_one
 
     def __repr__(self):
@@ -103,20 +106,44 @@ class CalibratedURRobot(URRobot):
         shape = leading + (() if b >= 0 else (8,))
         return IKRefined(out[0].reshape(shape + (6,)), *(a.reshape(shape) for a in out[1:]))
 
-    def _seeded_wrist(self, pose, sol, seed, metric, weights):
-        """Near q5 = 0 the nominal model's family member nearest the seed, refined on the
-        exact model, replaces a solution where it converges."""
-        moved = URRobot._seeded_wrist(self, pose, sol, seed, metric, weights)
-        if moved is sol:
-            return sol
-        R, p, _, _ = pose_in.poses(pose, "raise", False)
-        Q = moved.q.reshape(len(p), 8, 6)
+    def refine_from(self, R, p, q_start):
+        """Levenberg-Marquardt on the exact model from q_start (..., 6), one start per pose
+        of R (..., 3, 3), p (..., 3): the exact solution nearest a seed or a previous joint
+        vector. Returns (q, converged), q wrapped to [-pi, pi]; no branch check."""
+        R, p, leading, _ = pose_in.poses((R, p), "raise", False)
+        Q = np.ascontiguousarray(np.broadcast_to(q_start, leading + (6,)).reshape(-1, 1, 6),
+                                 dtype=float)
         k = self.exact
         q, conv = _core.refine(k.H, k.P, k.R_6T, R, p, Q, REFINE_TOL, REFINE_TOL,
                                MAX_ITERATIONS)[:2]
-        keep = conv & ~sol.is_ls.reshape(len(p), 8)
-        out = np.where(keep[..., None], q, sol.q.reshape(len(p), 8, 6))
-        return IKSolutions(out.reshape(sol.q.shape), sol.is_ls)
+        return q.reshape(leading + (6,)), conv.reshape(leading)
+
+    def _seeded_wrist(self, pose, sol, seed, metric, weights):
+        """The seed refined on the exact model replaces, where it converges, the solution
+        nearest it when it is nearer the seed than that one: near singularities the exact arm
+        has solutions that no branch of the nominal one leads to (its nominal wrist families
+        split into isolated solutions, and a general 6R has up to 16), and the seed's own is
+        the one a caller wants."""
+        R, p, leading, _ = pose_in.poses(pose, "raise", False)
+        seed = seed.reshape(-1, 6)
+        q_s, conv = self.refine_from(R, p, seed)
+        Q = sol.q.reshape(-1, 8, 6).copy()
+        flags = sol.is_ls.reshape(-1, 8).copy()
+        cost = lambda q: _seed_distance(q, seed[:, None], self.limits, metric, weights)
+        slot = np.abs(wrapped(Q - q_s[:, None])).max(-1).argmin(-1)
+        rows = np.arange(len(Q))
+        better = conv & (cost(q_s[:, None])[:, 0] < np.where(flags[rows, slot], np.inf,
+                                                             cost(Q)[rows, slot]))
+        Q[rows[better], slot[better]] = q_s[better]
+        flags[rows[better], slot[better]] = False
+        return IKSolutions(Q.reshape(sol.q.shape), flags.reshape(sol.is_ls.shape))
+
+
+def _seed_distance(Q, seed, limits, metric, weights):
+    """ik_closest's distance of each solution Q (..., M, 6) from its seed (..., 1, 6): the
+    nearest 2pi shift within the limits; inf where none fits."""
+    shifted, feasible = lim.nearest(Q, seed, limits)
+    return np.where(feasible, lim.distance(shifted - seed, metric, weights), np.inf)
 
 
 class _ExactHolder:
@@ -127,6 +154,27 @@ class _ExactHolder:
 
     def _like(self, kin):
         return _ExactHolder(kin, self.limits)
+
+
+UR_ALPHA = np.array([np.pi / 2, 0.0, 0.0, np.pi / 2, -np.pi / 2, 0.0])  # every UR's DH alpha
+
+
+def nominal_dh(name):
+    """UR's published DH of a preset: (alpha, a, d), each (6,), rad and metres."""
+    from .presets import ur_dh
+    dh = ur_dh(name)
+    return (UR_ALPHA.copy(), np.array([0.0, dh["a2"], dh["a3"], 0.0, 0.0, 0.0]),
+            np.array([dh["d1"], 0.0, 0.0, dh["d4"], dh["d5"], dh["d6"]]))
+
+
+def perturbed_dh(name, rng, alpha_deg=0.2, length=2e-3, theta_deg=0.1):
+    """A preset's DH as a factory calibration leaves it: Gaussian errors of alpha_deg in
+    alpha, length (m) in a and d, theta_deg in the joint offsets. Returns (alpha, a, d,
+    theta) for URRobot.from_dh; tests and the evaluation make their calibrations with it."""
+    alpha, a, d = nominal_dh(name)
+    return (alpha + np.deg2rad(rng.normal(scale=alpha_deg, size=6)),
+            a + rng.normal(scale=length, size=6), d + rng.normal(scale=length, size=6),
+            np.deg2rad(rng.normal(scale=theta_deg, size=6)))
 
 
 def robot_from_kinematics(kin, name=None, limits=None):

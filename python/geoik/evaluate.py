@@ -20,6 +20,7 @@ import time
 import numpy as np
 
 from . import metrics, microbench, peers, posesets, reference
+from .evaluate_calibrated import calibrated
 from .presets import robot as preset, robots
 
 SUCCESS_TOL = 1e-6
@@ -196,7 +197,7 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     progress(stage, done, total) is called as each stage starts."""
     robot = preset(name)
     solver_list, found, missing = solvers(robot)
-    total = len(solver_list) + 9  # seed checks, presets, 5 pose sets, Python and C++ timing
+    total = len(solver_list) + 10  # seed checks, presets, 5 pose sets, calibrated, 2 timings
     count = iter(range(total))
 
     def stage(text):
@@ -235,6 +236,10 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
         stage(f"boundary: {s_set.name}")
         results["boundary"][s_set.name] = {s.name: boundary(robot, s, s_set)
                                            for s in solver_list}
+
+    stage("calibrated arm")
+    results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
+                                       seed=seed + 3)
 
     raw["path"] = straight_line_path(robot)
     stage("timing: Python")

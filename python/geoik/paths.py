@@ -77,15 +77,26 @@ def follow(robot, R, p, q_start, tol=1e-6):
     if sol.q.ndim != 3:
         raise ValueError("`R` and `p` must be stacks (N, 3, 3) and (N, 3) for a path")
     q_prev = v.fixed(q_start, "q_start", (6,))
+    # A calibrated arm also continues from the previous solution (refined on its exact
+    # model): near its singularities it has solutions no nominal branch leads to.
+    refine_from = getattr(robot, "refine_from", None)
     n = len(sol.q)
     q = np.empty((n, 6))
     branch = np.empty(n, dtype=int)
+    is_ls = sol.is_ls.copy()
     for i in range(n):
         # Each candidate shifted joint by joint towards q_prev, then the nearest one.
         cand = q_prev + wrapped(sol.q[i] - q_prev)
-        b = int(np.argmin(np.linalg.norm(cand - q_prev, axis=1)))
+        step = np.linalg.norm(cand - q_prev, axis=1)
+        b = int(np.argmin(step))
+        if refine_from is not None:
+            q_c, ok = refine_from(R[i], p[i], q_prev)
+            q_c = q_prev + wrapped(q_c - q_prev)
+            if ok and np.linalg.norm(q_c - q_prev) < step[b]:
+                b = int(np.argmin(np.linalg.norm(cand - q_c, axis=1)))
+                cand[b], is_ls[i, b] = q_c, False
         q[i], branch[i], q_prev = cand[b], b, cand[b]
-    is_ls = sol.is_ls[np.arange(n), branch]
+    is_ls = is_ls[np.arange(n), branch]
     s = robot.singularities(q, tol)
     at = s["wrist"] | s["elbow"] | s["shoulder"]
     crossing = np.zeros(n, dtype=bool)

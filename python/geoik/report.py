@@ -86,6 +86,9 @@ def markdown(res, plots=()):
     out += _table(["poses", "solver", "n", "answered", "valid", "exact but flagged LS",
                    "wrong", "NaN", "least-squares answers"], rows)
 
+    if res.get("calibrated"):
+        out += _calibrated(res["calibrated"])
+
     out += ["", "## Timing (ns per pose, all solutions)", ""]
     rows = []
     cpp = res.get("timing_cpp")
@@ -110,6 +113,39 @@ def markdown(res, plots=()):
     for p in plots:
         out += ["", f"![{p}]({p})"]
     return "\n".join(out) + "\n"
+
+
+def _calibrated(c):
+    """The calibrated-arm section (evaluate_calibrated.calibrated)."""
+    pert = c["perturbation"]
+    g, nom, lm = c["geoik"], c["nominal_analytic"], c["lm_random_start"]
+    out = ["", f"## Calibrated arm ({c['robot']} DH perturbed: {pert['alpha_deg']} deg in "
+           f"alpha, {pert['length_m'] * 1000:g} mm in a and d, {pert['theta_deg']} deg offsets; "
+           f"{c['calibrations']} calibrations)", "",
+           "geoik solves the exact (calibrated) kinematics: analytic start on the nearest UR "
+           "model, pose correction, Levenberg-Marquardt to 1e-12. Found: the generating q is "
+           "among the solutions not flagged. An analytic solver that ignores the calibration "
+           "returns the nominal model's solutions, whose error on the real arm is shown. A "
+           "numerical solver returns one solution per call, from a start.", ""]
+    err = lambda a: [_e(a["position"][k]) for k in ("median", "p95", "max")] + \
+        [_e(a["orientation"][k]) for k in ("median", "max")]
+    out += _table(["solver", "poses", "found", "sol/pose", "pos med (m)", "pos p95", "pos max",
+                   "ori med (rad)", "ori max", "wrong", "ns per pose"],
+                  [["geoik (exact model, all 8)", g["poses"], f"{g['found']:.2%}",
+                    f"{g['solutions_per_pose']:.2f}", *err(g), g["wrong"],
+                    _ns(g["python_ns_per_pose"])],
+                   ["analytic on the nominal model (closest solution)", g["poses"], "-", "8",
+                    *err(nom), "-", "-"],
+                   ["Levenberg-Marquardt from a random start (one solution)", "-",
+                    f"{lm['converged']:.2%} converge", "1", "-", "-", "-", "-", "-", "-",
+                    _ns(lm["python_ns_per_call"])]])
+    out += ["", "Next to the singularities (poses made at the nominal model's singular "
+            "joints, on the exact arm):", ""]
+    out += _table(["poses", "n", "found", "sol/pose", "pos max (m)", "ori max (rad)", "wrong"],
+                  [[name, s["poses"], f"{s['found']:.2%}", f"{s['solutions_per_pose']:.2f}",
+                    _e(s["position"]["max"]), _e(s["orientation"]["max"]), s["wrong"]]
+                   for name, s in c["sets"].items()])
+    return out
 
 
 def _log_errors(x):

@@ -20,6 +20,7 @@ template <typename T> struct CalibratedOptions {
   int corrections = 2;        // pose-correction steps of the nominal solver before refining
   T singular_band = T(0.01);  // within this of a singularity a branch's side is not checked
   T same_tol = T(1e-7);       // rad: refined solutions closer than this are one solution
+  T fold_nudge = T(0.04);     // rad between the starts of two branches that a fold merged
 };
 
 template <typename T> struct CalibratedSolutions {
@@ -37,11 +38,13 @@ template <typename T> struct CalibratedSolutions {
 ///    difference (1e-2 for a real calibration), and stays on branch b by construction; a step
 ///    that does not lower the exact model's error is not taken (near singularities, where
 ///    the nominal solution moves fast with the pose);
-/// 3. Levenberg-Marquardt on the exact model (refine.hpp) to tol_p and tol_R;
+/// 3. Levenberg-Marquardt on the exact model (refine.hpp) to tol_p and tol_R; two branches
+///    that a fold merged start fold_nudge apart, so that roots on both sides are found;
 /// 4. the branch check: each singular measure of the result (on the nominal model) has the
 ///    sign that branch b's solutions have, unless it lies within singular_band of zero, where
 ///    the exact and nominal models' singularities differ and the sides are not defined;
 /// 5. two branches that reached one solution: the one that moved less keeps it.
+/// For paths and seeds, refine.hpp also refines from any start (a previous solution).
 /// A solution that fails 3, 4 or 5 is flagged is_ls (its figures say why). Near singularities
 /// the exact model may have solutions no nominal branch leads to (a general 6R has up to 16);
 /// those are not searched for. No heap allocation.
@@ -67,14 +70,44 @@ template <typename T> class CalibratedURSolver {
   const CalibratedOptions<T>& options() const { return opt_; }
 
   CalibratedSolutions<T> solve(const Mat3<T>& R_0T, const Vec3<T>& p_0T) const {
-    const SolutionSet<Vec6<T>, 8> start = nominal_.solve(R_0T, p_0T);
+    const SolutionSet<Vec6<T>, 8> first = nominal_.solve(R_0T, p_0T);
+    std::array<Start, 8> start;
+    for (int b = 0; b < 8; ++b) start[b] = corrected(R_0T, p_0T, first[b], first.is_ls[b], b);
+    // Twins: where a subproblem kept one root for two branches b and b ^ bit (at its fold:
+    // q1 at the shoulder singularity, q5 at the wrist's, q3 at the elbow's) and the
+    // corrections did not part them, they start at one q, while the exact model may have a
+    // root on either side. Their starts are moved fold_nudge apart along that joint; which
+    // result belongs to which branch is settled by the sides below.
+    std::array<int, 8> twin;
+    twin.fill(-1);
+    for (const auto& [bit, joint] : {std::pair{4, 0}, {2, 4}, {1, 2}})
+      for (int b = 0; b < 8; ++b)
+        if (!(b & bit) && start[b].q == start[b | bit].q) {
+          start[b].q[joint] += T(0.5) * opt_.fold_nudge;
+          start[b | bit].q[joint] -= T(0.5) * opt_.fold_nudge;
+          twin[b] = b | bit, twin[b | bit] = b;
+        }
     CalibratedSolutions<T> out;
-    std::array<T, 8> moved;
+    std::array<bool, 8> ok;
     for (int b = 0; b < 8; ++b) {
-      bool ok;
-      out.sol[b] = refine_branch(R_0T, p_0T, start[b], b, moved[b], ok);
-      out.is_ls[b] = !ok;
+      out.sol[b] = refine(exact_, R_0T, p_0T, start[b].q, opt_.tol_p, opt_.tol_R,
+                          start[b].max_iterations);
+      ok[b] = out.sol[b].converged && same_side(b, out.sol[b].q);
     }
+    for (int b = 0; b < 8; ++b) {
+      const int c = twin[b];
+      if (c < b || (ok[b] && ok[c])) continue;  // not a twin, or both fine
+      const bool swap_b = out.sol[c].converged && same_side(b, out.sol[c].q);
+      const bool swap_c = out.sol[b].converged && same_side(c, out.sol[b].q);
+      if (int(swap_b) + int(swap_c) > int(ok[b]) + int(ok[c])) {
+        std::swap(out.sol[b], out.sol[c]);
+        std::swap(start[b], start[c]);
+        ok[b] = swap_b, ok[c] = swap_c;
+      }
+    }
+    for (int b = 0; b < 8; ++b) out.is_ls[b] = !ok[b];
+    std::array<T, 8> moved;
+    for (int b = 0; b < 8; ++b) moved[b] = distance(out.sol[b].q, start[b].q);
     for (int i = 0; i < 8; ++i)
       for (int j = i + 1; j < 8; ++j)
         if (!out.is_ls[i] && !out.is_ls[j] && distance(out.sol[i].q, out.sol[j].q) < opt_.same_tol)
@@ -85,14 +118,15 @@ template <typename T> class CalibratedURSolver {
   /// The measures of branch b's solution at a regular pose: their signs are branch b's sides.
   const SingularMeasures<T>& side(int branch) const { return side_[branch]; }
 
-  /// Branch b alone (steps 1-4; no other branch to compare with), with its flag.
+  /// Branch b alone (steps 1-4; no other branch to compare with, so no twin is parted and
+  /// no double flagged), with its flag.
   std::pair<Refinement<T>, bool> solve_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T,
                                               int branch) const {
-    T moved;
-    bool ok;
-    const Refinement<T> r = refine_branch(R_0T, p_0T, nominal_.solve_branch(R_0T, p_0T, branch).first,
-                                          branch, moved, ok);
-    return {r, !ok};
+    const auto first = nominal_.solve_branch(R_0T, p_0T, branch);
+    const Start start = corrected(R_0T, p_0T, first.first, first.second, branch);
+    const Refinement<T> r = refine(exact_, R_0T, p_0T, start.q, opt_.tol_p, opt_.tol_R,
+                                   start.max_iterations);
+    return {r, !(r.converged && same_side(branch, r.q))};
   }
 
  private:
@@ -102,26 +136,33 @@ template <typename T> class CalibratedURSolver {
     return d;
   }
 
-  Refinement<T> refine_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Vec6<T>& q0,
-                              int branch, T& moved, bool& ok) const {
+  /// A start for step 3: where the nominal solver had only a least-squares answer and the
+  /// exact model misses by more than 1e-3 (m + rad), the branch is out of reach by more than
+  /// a refinement could close: a few iterations polish the least-squares answer.
+  struct Start {
+    Vec6<T> q;
+    int max_iterations;
+  };
+
+  /// Step 2: q0 moved by pose correction, branch b throughout.
+  Start corrected(const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Vec6<T>& q0, bool q0_ls,
+                  int branch) const {
     Vec6<T> q = q0;
+    bool is_ls = q0_ls;
     Pose<T> X = fwdkin(exact_, q);
     T err = detail::pose_error(X, R_0T, p_0T).squaredNorm();
     for (int k = 0; k < opt_.corrections; ++k) {
       const Pose<T> N = fwdkin(nominal_.kin(), q);
       const Mat3<T> C_R = N.R * X.R.transpose();
       const Vec3<T> C_p = N.p - C_R * X.p;
-      const Vec6<T> q_new = nominal_.solve_branch(C_R * R_0T, C_R * p_0T + C_p, branch).first;
-      const Pose<T> X_new = fwdkin(exact_, q_new);
+      const auto next = nominal_.solve_branch(C_R * R_0T, C_R * p_0T + C_p, branch);
+      const Pose<T> X_new = fwdkin(exact_, next.first);
       const T err_new = detail::pose_error(X_new, R_0T, p_0T).squaredNorm();
       if (!(err_new < err)) break;
-      q = q_new, X = X_new, err = err_new;
+      q = next.first, is_ls = next.second, X = X_new, err = err_new;
     }
-    const Refinement<T> r = refine(exact_, R_0T, p_0T, q, opt_.tol_p, opt_.tol_R,
-                                   opt_.max_iterations);
-    moved = distance(r.q, q);
-    ok = r.converged && same_side(branch, r.q);
-    return r;
+    const bool out_of_reach = is_ls && err > T(1e-6);
+    return {q, out_of_reach ? std::min(opt_.max_iterations, 5) : opt_.max_iterations};
   }
 
   bool same_side(int branch, const Vec6<T>& q) const {

@@ -101,7 +101,7 @@ Refinement<T> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T
   const auto done = [&](const Vec6<T>& err) {
     return err.template head<3>().norm() <= tol_p && err.template tail<3>().norm() <= tol_R;
   };
-  while (!done(e) && it < max_iterations && slow < 4) {
+  while (!done(e) && it < max_iterations && slow < 10) {
     ++it;
     Mat6 A = J.transpose() * J;
     A.diagonal() += lambda * A.diagonal() + Vec6<T>::Constant(lambda * T(1e-12));
@@ -114,7 +114,7 @@ Refinement<T> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T
     if (ratio < T(1)) {
       // Near a solution an accepted step at least halves |e|; four in a row that do not
       // mean a least-squares minimum (an unreachable pose): stop there.
-      slow = ratio < T(0.25) ? 0 : slow + 1;
+      slow = ratio < T(0.5) ? 0 : slow + 1;
       q = q_new, e = e_new, J = J_new;
       lambda = std::max(lambda * T(0.1), T(1e-12));
     } else if ((lambda *= T(10)) > T(1e10)) {
