@@ -56,7 +56,7 @@ def test_calibrated_round_trip(seed):
     q = random_q(np.random.default_rng(60), 500)
     nominal = geoik.URRobot(robot.kin)
     assert np.linalg.norm(nominal.fk(q)[1] - robot.fk(q)[1], axis=-1).max() > 1e-3
-    # Measured: 99.35-99.7% of generating q among the solutions not flagged (2,000 poses,
+    # Measured: 99.6-99.75% of generating q among the solutions not flagged (2,000 poses,
     # seeds 0-2); the rest lie near singularities (see calibrated_ik.hpp).
     check_round_trip(robot, 1000, 61 + seed, 0.99)
 
@@ -101,15 +101,15 @@ def test_singular_sets_converge_or_are_flagged():
     # arm's singularities, where the solutions move fast with the pose. Never silently wrong.
     robot = geoik.URRobot.from_dh(*calibration(5))
     rng = np.random.default_rng(66)
-    for make, least in ((posesets.wrist, 0.2), (posesets.elbow, 0.97),
-                        (posesets.shoulder, 0.93)):
+    for make, least in ((posesets.wrist, 0.3), (posesets.elbow, 0.98),
+                        (posesets.shoulder, 0.95)):
         s = make(robot, 300, rng)
         info = robot.ik_refined(s.R, s.p)
         check_exact(robot, s.R, s.p, info.q, info.is_ls)
         assert (info.converged | info.is_ls).all()
-        # Measured (generating q among the solutions, 1,000 poses, three calibrations): 98.6%
-        # elbow, 95.1% shoulder, and 44.5% wrist (24% on these 300 poses): at q5 = 0 on the
-        # exact arm many q are among the solutions that exist only because the nominal
+        # Measured (generating q among the solutions, 1,000 poses, three calibrations): 99.0%
+        # elbow, 97.0% shoulder, and 49.4% wrist (here, 300 poses: 99.3%, 96.3%, 34%): at
+        # q5 = 0 on the exact arm many q are among the solutions that exist only as the nominal
         # wrist families split (up to 16 for a general 6R), which no branch leads to. A seed
         # or a path finds them (test_nearest_to_a_seed, test_path_through_the_wrist_...).
         assert recovered(info.q, info.is_ls, s.q).mean() >= least, make.__name__
@@ -131,12 +131,13 @@ def test_branches_threads_and_invalid_poses():
     sol = robot.ik(R, p)
     for b in range(8):
         # Alone, a branch has no twin to be parted from at a fold nor another to be a double
-        # of; where both answers are exact they are the same numbers.
+        # of, and it is solved by the scalar code (all 8 on SIMD lanes); where both answers
+        # are exact they are the same solution.
         one = robot.ik(R, p, branch=b)
         check_exact(robot, R, p, one.q[:, None], one.is_ls[:, None])
         both = ~one.is_ls & ~sol.is_ls[:, b]
         assert both.mean() > 0.8
-        np.testing.assert_array_equal(one.q[both], sol.q[both, b])
+        assert np.abs(wrapped(one.q[both] - sol.q[both, b])).max() < 1e-9
     two = robot.ik(R, p, threads=2)
     np.testing.assert_array_equal(two.q, sol.q)
     np.testing.assert_array_equal(two.is_ls, sol.is_ls)
@@ -172,10 +173,11 @@ def test_nearest_to_a_seed():
     seed = q + np.random.default_rng(71).normal(scale=1e-3, size=q.shape)
     choice = robot.ik_closest(R, p, q_seed=seed)
     check_exact(robot, R, p, choice.q[:, None], choice.is_ls[:, None])
-    # Measured 99.6%: the seed's own solution wins wherever it was found.
+    # Measured 100%: the seed's own solution, refined, wins.
     assert (np.abs(wrapped(choice.q - q)).max(-1) < 1e-7).mean() >= 0.99
     # Next to the singularities too, where no nominal branch may lead to the seed's own
-    # solution (measured: 99-100% of 300 poses per set, seed 1e-3 rad off every joint).
+    # solution (measured: 99.0% wrist, 99.3% elbow, 100% shoulder of 300 poses each, the
+    # seed 1e-3 rad off every joint).
     for make in (posesets.wrist, posesets.elbow, posesets.shoulder):
         s = make(robot, 300, np.random.default_rng(72))
         near = robot.ik_closest(s.R, s.p, q_seed=s.q + 1e-3)

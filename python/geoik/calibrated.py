@@ -22,7 +22,7 @@ from .ur_robot import URRobot
 
 REFINE_TOL = 1e-12      # m and rad
 MAX_ITERATIONS = 50     # Levenberg-Marquardt evaluations per branch
-CORRECTIONS = 2         # pose-correction steps of the nominal solver before refining
+CORRECTIONS = 3         # pose-correction steps of the nominal solver before refining
 SINGULAR_BAND = 0.01    # within this of a singularity a branch's side is not checked
 SAME_TOL = 1e-7         # rad: refined solutions closer than this are one solution
 FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold merged

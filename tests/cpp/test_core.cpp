@@ -263,6 +263,74 @@ void test_calibrated() {
   std::printf("calibrated: generating q found for %d of %d poses\n", found, n);
 }
 
+// The lanes arithmetic (refine_lanes.hpp) against the scalar one it mirrors: frames, the
+// Levenberg-Marquardt result, and CalibratedURSolver::solve (lanes) against solve_branch
+// (scalar) for every branch.
+void test_lanes_match_scalar() {
+  using P = lanes::Pack<double>;
+  constexpr int W = P::size;
+  std::mt19937 rng(29);
+  std::normal_distribution<double> N(0.0, 1.0);
+  Vec6d alpha, a, d, theta;
+  alpha << 1.5711, 0.003, -0.002, 1.5699, -1.5702, 0.001;
+  a << 0.001, -0.4251, -0.3921, 0.0005, -0.001, 0.0;
+  d << 0.1626, 0.002, -0.001, 0.1332, 0.0996, 0.0998;
+  theta << 0.001, -0.002, 0.0015, 0.0, 0.002, -0.001;
+  const Kinematics<double> exact = dh_to_kin(alpha, a, d, theta);
+  double frame_gap = 0, q_gap = 0;
+  for (int c = 0; c < 200; ++c) {
+    alignas(64) double buf[6][W];
+    Vec6d q[W];
+    for (int l = 0; l < W; ++l) {
+      q[l] = random_q<double>(rng);
+      for (int j = 0; j < 6; ++j) buf[j][l] = q[l][j];
+    }
+    lanes::Joints<double> ql;
+    for (int j = 0; j < 6; ++j) ql[j] = P::load(buf[j]);
+    const auto fl = lanes::frames(exact, ql);
+    alignas(64) double px[W];
+    fl.tool.p.x.store(px);
+    for (int l = 0; l < W; ++l)
+      frame_gap = std::max(frame_gap, std::abs(px[l] - frames(exact, q[l]).tool.p.x()));
+    // Refine from starts 0.01 rad off, both ways.
+    const Pose<double> X = fwdkin(exact, q[0]);
+    for (int l = 0; l < W; ++l) {
+      for (int j = 0; j < 6; ++j) buf[j][l] = q[0][j] + 0.01 * N(rng);
+    }
+    for (int j = 0; j < 6; ++j) ql[j] = P::load(buf[j]);
+    const auto rl = lanes::refine(exact, X.R, X.p, ql, P::all(50.0), 1e-12, 1e-12);
+    alignas(64) double out[6][W], conv[W];
+    for (int j = 0; j < 6; ++j) rl.q[j].store(out[j]);
+    lanes::select(rl.converged, P::all(1.0), P::all(0.0)).store(conv);
+    for (int l = 0; l < W; ++l) {
+      Vec6d start;
+      for (int j = 0; j < 6; ++j) start[j] = buf[j][l];
+      const auto r = refine(exact, X.R, X.p, start);
+      CHECK(r.converged == (conv[l] != 0), "case %d lane %d: converged differs", c, l);
+      for (int j = 0; j < 6; ++j)
+        q_gap = std::max(q_gap, std::abs(wrap_to_pi(out[j][l] - r.q[j])));
+    }
+  }
+  CHECK(frame_gap <= 1e-15 && q_gap <= 1e-9, "lanes differ: frames %g m, refine %g rad",
+        frame_gap, q_gap);
+  const CalibratedURSolver<double> solver(exact);
+  int compared = 0;
+  for (int c = 0; c < 300; ++c) {
+    const Pose<double> X = fwdkin(exact, random_q<double>(rng));
+    const auto all = solver.solve(X.R, X.p);
+    for (int b = 0; b < 8; ++b) {
+      const auto one = solver.solve_branch(X.R, X.p, b);
+      if (all.is_ls[b] || one.second) continue;
+      double gap = 0;
+      for (int j = 0; j < 6; ++j)
+        gap = std::max(gap, std::abs(wrap_to_pi(all.sol[b].q[j] - one.first.q[j])));
+      CHECK(gap <= 1e-9, "case %d branch %d: solve and solve_branch differ by %g", c, b, gap);
+      ++compared;
+    }
+  }
+  CHECK(compared > 1500, "only %d solutions compared", compared);
+}
+
 // The calibrated solver's branch check takes each branch's sides (the signs of its singular
 // measures) from one regular pose: they must hold at every pose, on every preset.
 void test_branch_sides() {
@@ -426,6 +494,7 @@ int main() {
   test_refine();
   test_calibrated();
   test_branch_sides();
+  test_lanes_match_scalar();
   test_branches<double>();
   test_branches<float>();
   test_atan2<double>(3.0);

@@ -10,6 +10,7 @@
 #include "geoik/refine.hpp"
 #include "geoik/singular.hpp"
 #include "geoik/ur_ik.hpp"
+#include "geoik/ur_ik_stack.hpp"
 
 namespace geoik {
 
@@ -17,7 +18,7 @@ template <typename T> struct CalibratedOptions {
   T tol_p = refine_tol<T>();  // m, on the exact model
   T tol_R = refine_tol<T>();  // rad
   int max_iterations = 50;    // Levenberg-Marquardt evaluations per branch
-  int corrections = 2;        // pose-correction steps of the nominal solver before refining
+  int corrections = 3;        // pose-correction steps of the nominal solver before refining
   T singular_band = T(0.01);  // within this of a singularity a branch's side is not checked
   T same_tol = T(1e-7);       // rad: refined solutions closer than this are one solution
   T fold_nudge = T(0.04);     // rad between the starts of two branches that a fold merged
@@ -45,6 +46,9 @@ template <typename T> struct CalibratedSolutions {
 ///    the exact and nominal models' singularities differ and the sides are not defined;
 /// 5. two branches that reached one solution: the one that moved less keeps it.
 /// For paths and seeds, refine.hpp also refines from any start (a previous solution).
+/// solve carries the 8 branches side by side, one per SIMD lane (refine_lanes.hpp, and
+/// URStackSolver::solve_branches for the nominal solver); solve_branch is the scalar path
+/// (the C++ tests compare the two).
 /// A solution that fails 3, 4 or 5 is flagged is_ls (its figures say why). Near singularities
 /// the exact model may have solutions no nominal branch leads to (a general 6R has up to 16);
 /// those are not searched for. No heap allocation.
@@ -59,25 +63,20 @@ template <typename T> class CalibratedURSolver {
     Vec6<T> q_regular;
     q_regular << T(0.3), T(-1.0), T(1.0), T(-0.5), T(1.0), T(0.2);
     const Pose<T> X = fwdkin(nominal, q_regular);
-    const SolutionSet<Vec6<T>, 8> Q = nominal_.solve(X.R, X.p);
+    const SolutionSet<Vec6<T>, 8> Q = this->nominal().solve(X.R, X.p);
     for (int b = 0; b < 8; ++b) side_[b] = singular_measures(nominal, Q[b]);
   }
   explicit CalibratedURSolver(const Kinematics<T>& exact, const CalibratedOptions<T>& options = {})
       : CalibratedURSolver(exact, nearest_ur_model(exact), options) {}
 
   const Kinematics<T>& exact() const { return exact_; }
-  const URSolver<T>& nominal() const { return nominal_; }
+  const URSolver<T>& nominal() const { return nominal_.scalar(); }
   const CalibratedOptions<T>& options() const { return opt_; }
 
   CalibratedSolutions<T> solve(const Mat3<T>& R_0T, const Vec3<T>& p_0T) const {
-    const SolutionSet<Vec6<T>, 8> first = nominal_.solve(R_0T, p_0T);
+    const SolutionSet<Vec6<T>, 8> first = nominal().solve(R_0T, p_0T);
     std::array<Start, 8> start;
-    for (int b = 0; b < 8; ++b) start[b] = corrected(R_0T, p_0T, first[b], first.is_ls[b], b);
-    // Twins: where a subproblem kept one root for two branches b and b ^ bit (at its fold:
-    // q1 at the shoulder singularity, q5 at the wrist's, q3 at the elbow's) and the
-    // corrections did not part them, they start at one q, while the exact model may have a
-    // root on either side. Their starts are moved fold_nudge apart along that joint; which
-    // result belongs to which branch is settled by the sides below.
+    for (int g = 0; g < groups; ++g) corrected_lanes(R_0T, p_0T, first, g, start);
     std::array<int, 8> twin;
     twin.fill(-1);
     for (const auto& [bit, joint] : {std::pair{4, 0}, {2, 4}, {1, 2}})
@@ -89,11 +88,7 @@ template <typename T> class CalibratedURSolver {
         }
     CalibratedSolutions<T> out;
     std::array<bool, 8> ok;
-    for (int b = 0; b < 8; ++b) {
-      out.sol[b] = refine(exact_, R_0T, p_0T, start[b].q, opt_.tol_p, opt_.tol_R,
-                          start[b].max_iterations);
-      ok[b] = out.sol[b].converged && same_side(b, out.sol[b].q);
-    }
+    for (int g = 0; g < groups; ++g) refine_lanes(R_0T, p_0T, start, g, out, ok);
     for (int b = 0; b < 8; ++b) {
       const int c = twin[b];
       if (c < b || (ok[b] && ok[c])) continue;  // not a twin, or both fine
@@ -122,7 +117,7 @@ template <typename T> class CalibratedURSolver {
   /// no double flagged), with its flag.
   std::pair<Refinement<T>, bool> solve_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T,
                                               int branch) const {
-    const auto first = nominal_.solve_branch(R_0T, p_0T, branch);
+    const auto first = nominal().solve_branch(R_0T, p_0T, branch);
     const Start start = corrected(R_0T, p_0T, first.first, first.second, branch);
     const Refinement<T> r = refine(exact_, R_0T, p_0T, start.q, opt_.tol_p, opt_.tol_R,
                                    start.max_iterations);
@@ -136,15 +131,129 @@ template <typename T> class CalibratedURSolver {
     return d;
   }
 
-  /// A start for step 3: where the nominal solver had only a least-squares answer and the
-  /// exact model misses by more than 1e-3 (m + rad), the branch is out of reach by more than
-  /// a refinement could close: a few iterations polish the least-squares answer.
+  /// A start for step 3 and its iteration budget.
   struct Start {
     Vec6<T> q;
     int max_iterations;
   };
 
-  /// Step 2: q0 moved by pose correction, branch b throughout.
+  using Pack = lanes::Pack<T>;
+  static constexpr int W = Pack::size;
+  static constexpr int groups = (8 + W - 1) / W;  // lanes past branch 7 repeat branch 7
+  static int lane_branch(int group, int lane) { return std::min(group * W + lane, 7); }
+
+  /// Step 2 for the W branches of one group, one per lane (corrected() lane by lane).
+  void corrected_lanes(const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                       const SolutionSet<Vec6<T>, 8>& first, int group,
+                       std::array<Start, 8>& start) const {
+    alignas(64) T buf[6][W];
+    alignas(64) T ls_buf[W];
+    for (int l = 0; l < W; ++l) {
+      const int b = lane_branch(group, l);
+      for (int j = 0; j < 6; ++j) buf[j][l] = first[b][j];
+      ls_buf[l] = first.is_ls[b] ? T(1) : T(0);
+    }
+    lanes::Joints<T> q;
+    for (int j = 0; j < 6; ++j) q[j] = Pack::load(buf[j]);
+    const Pack half = Pack::all(T(0.5));
+    Pack ls = lanes::less(half, Pack::load(ls_buf));
+    alignas(64) T bit_buf[3][W];
+    for (int l = 0; l < W; ++l)
+      for (int k = 0; k < 3; ++k) bit_buf[k][l] = T((lane_branch(group, l) >> k) & 1);
+    const Pack b3 = lanes::less(half, Pack::load(bit_buf[0])),
+               b5 = lanes::less(half, Pack::load(bit_buf[1])),
+               b1 = lanes::less(half, Pack::load(bit_buf[2]));
+    std::array<Pack, 6> e;
+    lanes::PoseLanes<T> X = lanes::frames(exact_, q).tool;
+    lanes::pose_error(X, R_0T, p_0T, e);
+    Pack err = lanes::squared_norm6(e);
+    Pack active = lanes::less(Pack::all(T(0)), Pack::all(T(1)));
+    for (int k = 0; k < opt_.corrections && lanes::any(active); ++k) {
+      const lanes::PoseLanes<T> N = lanes::frames(nominal().kin(), q).tool;
+      // C = N.R X.R^T; the nominal solver aims at C R_0T and C (p_0T - X.p) + N.p.
+      Pack C[3][3], R_t[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) C[a][b] = lanes::dot(N.R.row[a], X.R.row[b]);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          R_t[a][b] = C[a][0] * R_0T(0, b) + C[a][1] * R_0T(1, b) + C[a][2] * R_0T(2, b);
+      const lanes::V3<T> d{p_0T.x() - X.p.x, p_0T.y() - X.p.y, p_0T.z() - X.p.z};
+      const auto row = [&](int a) { return C[a][0] * d.x + C[a][1] * d.y + C[a][2] * d.z; };
+      const lanes::V3<T> p_t{row(0) + N.p.x, row(1) + N.p.y, row(2) + N.p.z};
+      const auto next = nominal_.solve_branches(R_t, p_t, b1, b5, b3);
+      const lanes::PoseLanes<T> X_new = lanes::frames(exact_, next.q).tool;
+      lanes::pose_error(X_new, R_0T, p_0T, e);
+      const Pack err_new = lanes::squared_norm6(e);
+      const Pack better = active & lanes::less(err_new, err);
+      for (int j = 0; j < 6; ++j) q[j] = lanes::select(better, next.q[j], q[j]);
+      for (int a = 0; a < 3; ++a) {
+        X.R.row[a] = {lanes::select(better, X_new.R.row[a].x, X.R.row[a].x),
+                      lanes::select(better, X_new.R.row[a].y, X.R.row[a].y),
+                      lanes::select(better, X_new.R.row[a].z, X.R.row[a].z)};
+      }
+      X.p = {lanes::select(better, X_new.p.x, X.p.x), lanes::select(better, X_new.p.y, X.p.y),
+             lanes::select(better, X_new.p.z, X.p.z)};
+      err = lanes::select(better, err_new, err);
+      ls = lanes::select(better, next.ls, ls);
+      active = better;
+    }
+    for (int j = 0; j < 6; ++j) q[j].store(buf[j]);
+    lanes::select(ls, Pack::all(T(1)), Pack::all(T(0))).store(ls_buf);
+    alignas(64) T err_buf[W];
+    err.store(err_buf);
+    for (int l = 0; l < W && group * W + l < 8; ++l) {
+      Start& s = start[group * W + l];
+      for (int j = 0; j < 6; ++j) s.q[j] = buf[j][l];
+      s.max_iterations = budget(ls_buf[l] != T(0), err_buf[l]);
+    }
+  }
+
+  /// Steps 3 and 4 for the W branches of one group, one per lane.
+  void refine_lanes(const Mat3<T>& R_0T, const Vec3<T>& p_0T, const std::array<Start, 8>& start,
+                    int group, CalibratedSolutions<T>& out, std::array<bool, 8>& ok) const {
+    alignas(64) T buf[6][W], it_buf[W], side[3][W];
+    for (int l = 0; l < W; ++l) {
+      const int b = lane_branch(group, l);
+      for (int j = 0; j < 6; ++j) buf[j][l] = start[b].q[j];
+      it_buf[l] = T(start[b].max_iterations);
+      side[0][l] = side_[b].wrist, side[1][l] = side_[b].elbow, side[2][l] = side_[b].shoulder;
+    }
+    lanes::Joints<T> q;
+    for (int j = 0; j < 6; ++j) q[j] = Pack::load(buf[j]);
+    const lanes::RefinementLanes<T> r =
+        lanes::refine(exact_, R_0T, p_0T, q, Pack::load(it_buf), opt_.tol_p, opt_.tol_R);
+    const lanes::SingularMeasuresLanes<T> m = lanes::singular_measures(nominal().kin(), r.q);
+    const Pack zero = Pack::all(T(0)), band = Pack::all(opt_.singular_band);
+    const auto same = [&](Pack x, Pack y) {  // y within the band, or both of one sign
+      const Pack px = lanes::less(zero, x), py = lanes::less(zero, y);
+      return lanes::less(lanes::abs(y), band) | (px & py) | (lanes::lnot(px) & lanes::lnot(py));
+    };
+    const Pack good = r.converged & same(Pack::load(side[0]), m.wrist) &
+                      same(Pack::load(side[1]), m.elbow) & same(Pack::load(side[2]), m.shoulder);
+    alignas(64) T pos[W], ori[W], good_buf[W], conv_buf[W];
+    for (int j = 0; j < 6; ++j) r.q[j].store(buf[j]);
+    r.position_error.store(pos), r.orientation_error.store(ori), r.iterations.store(it_buf);
+    lanes::select(good, Pack::all(T(1)), zero).store(good_buf);
+    lanes::select(r.converged, Pack::all(T(1)), zero).store(conv_buf);
+    for (int l = 0; l < W && group * W + l < 8; ++l) {
+      Refinement<T>& sol = out.sol[group * W + l];
+      for (int j = 0; j < 6; ++j) sol.q[j] = wrap_to_pi(buf[j][l]);
+      sol.position_error = pos[l], sol.orientation_error = ori[l];
+      sol.iterations = int(it_buf[l]), sol.converged = conv_buf[l] != T(0);
+      ok[group * W + l] = good_buf[l] != T(0);
+    }
+  }
+
+  /// Iterations for a start: where the nominal solver had only a least-squares answer and the
+  /// exact model misses by more than 1e-3 (m + rad), out of reach by more than a refinement
+  /// could close, a few to polish the least-squares answer.
+  int budget(bool nominal_ls, T squared_error) const {
+    return nominal_ls && squared_error > T(1e-6) ? std::min(opt_.max_iterations, 5)
+                                                 : opt_.max_iterations;
+  }
+
+  /// Step 2: q0 moved by pose correction, branch b throughout (solve_branch's path; solve
+  /// takes corrected_lanes, the same lane by lane).
   Start corrected(const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Vec6<T>& q0, bool q0_ls,
                   int branch) const {
     Vec6<T> q = q0;
@@ -152,22 +261,21 @@ template <typename T> class CalibratedURSolver {
     Pose<T> X = fwdkin(exact_, q);
     T err = detail::pose_error(X, R_0T, p_0T).squaredNorm();
     for (int k = 0; k < opt_.corrections; ++k) {
-      const Pose<T> N = fwdkin(nominal_.kin(), q);
+      const Pose<T> N = fwdkin(nominal().kin(), q);
       const Mat3<T> C_R = N.R * X.R.transpose();
       const Vec3<T> C_p = N.p - C_R * X.p;
-      const auto next = nominal_.solve_branch(C_R * R_0T, C_R * p_0T + C_p, branch);
+      const auto next = nominal().solve_branch(C_R * R_0T, C_R * p_0T + C_p, branch);
       const Pose<T> X_new = fwdkin(exact_, next.first);
       const T err_new = detail::pose_error(X_new, R_0T, p_0T).squaredNorm();
       if (!(err_new < err)) break;
       q = next.first, is_ls = next.second, X = X_new, err = err_new;
     }
-    const bool out_of_reach = is_ls && err > T(1e-6);
-    return {q, out_of_reach ? std::min(opt_.max_iterations, 5) : opt_.max_iterations};
+    return {q, budget(is_ls, err)};
   }
 
   bool same_side(int branch, const Vec6<T>& q) const {
     const SingularMeasures<T>& a = side_[branch];
-    const SingularMeasures<T> b = singular_measures(nominal_.kin(), q);
+    const SingularMeasures<T> b = singular_measures(nominal().kin(), q);
     const auto side = [&](T x, T y) {
       return std::abs(y) < opt_.singular_band || (x > T(0)) == (y > T(0));
     };
@@ -175,7 +283,7 @@ template <typename T> class CalibratedURSolver {
   }
 
   Kinematics<T> exact_;
-  URSolver<T> nominal_;
+  URStackSolver<T> nominal_;  // its scalar() for one branch at a time
   CalibratedOptions<T> opt_;
   std::array<SingularMeasures<T>, 8> side_;  // signs of branch b's measures
 };

@@ -61,6 +61,15 @@ template <typename T> Pack<T> select(Pack<T> mask, Pack<T> a, Pack<T> b) {
 }
 template <typename T> bool any(Pack<T> mask) { return Eigen::internal::predux_any(mask.v); }
 
+/// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
+/// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
+template <typename T> Pack<T> wrap_to_pi(Pack<T> x) {
+  const T magic = T(1.5) * T(1ull << (std::numeric_limits<T>::digits - 1));
+  const T two_pi = T(2) * pi<T>();
+  const Pack<T> k = (x / two_pi + magic) - magic;
+  return x - two_pi * k;
+}
+
 /// A 3-vector with one pose per lane.
 template <typename T> struct V3 {
   Pack<T> x, y, z;

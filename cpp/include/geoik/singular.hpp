@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "geoik/frames.hpp"
+#include "geoik/refine_lanes.hpp"
 
 namespace geoik {
 
@@ -28,5 +29,26 @@ SingularMeasures<T> singular_measures(const Kinematics<T>& kin, const Vec6<T>& q
   return {h2.cross(f.h[5]).dot(f.h[4]), upper.cross(fore).dot(h2) / lengths,
           normal.dot(f.o[4] - f.o[0])};
 }
+
+namespace lanes {
+template <typename T> struct SingularMeasuresLanes {
+  Pack<T> wrist, elbow, shoulder;
+};
+
+/// geoik::singular_measures per lane.
+template <typename T>
+SingularMeasuresLanes<T> singular_measures(const Kinematics<T>& kin, const Joints<T>& q) {
+  const FramesLanes<T> f = frames(kin, q);
+  const V3<T>& h2 = f.h[1];
+  const auto perp = [&](const V3<T>& x) { return x - dot(x, h2) * h2; };
+  const V3<T> upper = perp(f.o[2] - f.o[1]), fore = perp(f.o[3] - f.o[2]);
+  const Pack<T> lengths = max(sqrt(squared_norm(upper)) * sqrt(squared_norm(fore)),
+                              Pack<T>::all(std::numeric_limits<T>::min()));
+  V3<T> normal = cross(f.h[0], h2);
+  normal = (T(1) / sqrt(squared_norm(normal))) * normal;
+  return {dot(cross(h2, f.h[5]), f.h[4]), dot(cross(upper, fore), h2) / lengths,
+          dot(normal, f.o[4] - f.o[0])};
+}
+}  // namespace lanes
 
 }  // namespace geoik
