@@ -56,7 +56,7 @@ Packet horner_tail(const Packet& z, const Coefficients& c) {
 /// m = k mod 4 in [-2, 2]: odd m swaps sin and cos, and the signs follow from m.
 /// NaN gives NaN; infinite inputs are not supported.
 template <typename T>
-void sincos_packet(const typename Eigen::internal::packet_traits<T>::type& x,
+EIGEN_STRONG_INLINE void sincos_packet(const typename Eigen::internal::packet_traits<T>::type& x,
                    typename Eigen::internal::packet_traits<T>::type& sin_x,
                    typename Eigen::internal::packet_traits<T>::type& cos_x) {
   using namespace Eigen::internal;
