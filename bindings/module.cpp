@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <geoik/geoik.hpp>
@@ -126,6 +127,27 @@ bool one_pose(const py::handle& R_in, const py::handle& p_in, double rotation_to
          R_0T.determinant() > 0;
 }
 
+/// ik_one's answer for a pose that one_pose accepts: (Q (8, 6), is_ls (8,)) from
+/// all(R, p, Q, is_ls), or for a branch in [0, 8) (q (6,), is_ls) from one(R, p, branch),
+/// a pair (joints, flag); None for a pose one_pose does not take.
+template <typename All, typename One>
+py::object ik_one_answer(const py::handle& R_in, const py::handle& p_in, double rotation_tol,
+                         int branch, const All& all, const One& one) {
+  Mat3d R_0T;
+  Vec3d p_0T;
+  if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+  if (branch >= 0) {
+    const std::pair<Vec6d, bool> sol = one(R_0T, p_0T, branch);
+    Array q(6);
+    Eigen::Map<Vec6d>(q.mutable_data()) = sol.first;
+    return py::make_tuple(q, py::bool_(sol.second));
+  }
+  Array Q({8, 6});
+  py::array_t<bool> is_ls(8);
+  all(R_0T, p_0T, Q.mutable_data(), is_ls.mutable_data());
+  return py::make_tuple(Q, is_ls);
+}
+
 /// The pose-stack arguments of the ik methods, checked; mask holds valid's copy if given.
 const bool* stack_arguments(const Array& R, const Array& p, const py::object& valid, int threads,
                             int branch,
@@ -152,23 +174,17 @@ struct StackSolver {
   /// branch in [0, 8) that solution alone, (q (6,), is_ls); None for anything else, which the
   /// Python layer then checks and answers with a clear error.
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
-    Mat3d R_0T;
-    Vec3d p_0T;
-    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
-    if (branch >= 0) {
-      const auto one = stack.scalar().solve_branch(R_0T, p_0T, branch);
-      Array q(6);
-      Eigen::Map<Vec6d>(q.mutable_data()) = one.first;
-      return py::make_tuple(q, py::bool_(one.second));
-    }
-    const auto sol = stack.scalar().solve(R_0T, p_0T);
-    Array Q({8, 6});
-    py::array_t<bool> is_ls(8);
-    for (int j = 0; j < 8; ++j) {
-      Eigen::Map<Vec6d>(Q.mutable_data() + 6 * j) = sol[j];
-      is_ls.mutable_data()[j] = sol.is_ls[j];
-    }
-    return py::make_tuple(Q, is_ls);
+    const URSolver<double>& scalar = stack.scalar();
+    return ik_one_answer(
+        R_in, p_in, rotation_tol, branch,
+        [&](const Mat3d& R, const Vec3d& p, double* Q, bool* is_ls) {
+          const auto sol = scalar.solve(R, p);
+          for (int j = 0; j < 8; ++j) {
+            Eigen::Map<Vec6d>(Q + 6 * j) = sol[j];
+            is_ls[j] = sol.is_ls[j];
+          }
+        },
+        [&](const Mat3d& R, const Vec3d& p, int b) { return scalar.solve_branch(R, p, b); });
   }
 
   /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); for a branch in [0, 8) only that
@@ -239,23 +255,19 @@ struct CalibratedSolver {
   double rotation_tol;
 
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
-    Mat3d R_0T;
-    Vec3d p_0T;
-    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
-    if (branch >= 0) {
-      const auto one = solver.solve_branch(R_0T, p_0T, branch);
-      Array q(6);
-      Eigen::Map<Vec6d>(q.mutable_data()) = one.first.q;
-      return py::make_tuple(q, py::bool_(one.second));
-    }
-    const auto sol = solver.solve(R_0T, p_0T);
-    Array Q({8, 6});
-    py::array_t<bool> is_ls(8);
-    for (int j = 0; j < 8; ++j) {
-      Eigen::Map<Vec6d>(Q.mutable_data() + 6 * j) = sol.sol[j].q;
-      is_ls.mutable_data()[j] = sol.is_ls[j];
-    }
-    return py::make_tuple(Q, is_ls);
+    return ik_one_answer(
+        R_in, p_in, rotation_tol, branch,
+        [&](const Mat3d& R, const Vec3d& p, double* Q, bool* is_ls) {
+          const auto sol = solver.solve(R, p);
+          for (int j = 0; j < 8; ++j) {
+            Eigen::Map<Vec6d>(Q + 6 * j) = sol.sol[j].q;
+            is_ls[j] = sol.is_ls[j];
+          }
+        },
+        [&](const Mat3d& R, const Vec3d& p, int b) {
+          const auto one = solver.solve_branch(R, p, b);
+          return std::pair<Vec6d, bool>{one.first.q, one.second};
+        });
   }
 
   py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
