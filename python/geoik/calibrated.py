@@ -118,7 +118,7 @@ class CalibratedURRobot(URRobot):
                                MAX_ITERATIONS)[:2]
         return q.reshape(leading + (6,)), conv.reshape(leading)
 
-    def _seeded_wrist(self, pose, sol, seed, metric, weights):
+    def _toward_seed(self, pose, sol, seed, metric, weights):
         """The seed refined on the exact model replaces, where it converges, the solution
         nearest it when it is nearer the seed than that one: near singularities the exact arm
         has solutions that no branch of the nominal one leads to (its nominal wrist families

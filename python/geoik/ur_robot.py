@@ -85,7 +85,7 @@ class URRobot:
         from .paths import follow
         return follow(self, R, p, q_start, tol)
 
-    def _seeded_wrist(self, pose, sol, seed, metric, weights):
+    def _toward_seed(self, pose, sol, seed, metric, weights):
         """sol with each wrist-singular exact solution replaced by the member of its family
         nearest the seed (geoik.wrist), in the metric of ik_closest, 2pi shifts included."""
         from .wrist import nearest_member
@@ -248,7 +248,7 @@ class URRobot:
                              f"{seed.shape}")
         v.check_finite(seed, "q_seed")
         seed = np.broadcast_to(seed, leading + (6,))
-        sol = self._seeded_wrist(pose, sol, seed, metric, weights)
+        sol = self._toward_seed(pose, sol, seed, metric, weights)
         shifted, feasible = lim.nearest(sol.q, seed[..., None, :], self.limits)
         d = np.where(feasible, lim.distance(shifted - seed[..., None, :], metric, weights),
                      np.inf)

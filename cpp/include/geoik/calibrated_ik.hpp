@@ -40,31 +40,33 @@ template <typename T> struct CalibratedSolutions {
 ///    that does not lower the exact model's error is not taken (near singularities, where
 ///    the nominal solution moves fast with the pose);
 /// 3. Levenberg-Marquardt on the exact model (refine.hpp) to tol_p and tol_R; two branches
-///    that a fold merged start fold_nudge apart, so that roots on both sides are found;
+///    that a fold merged start fold_nudge apart, so that roots on both sides are found; a
+///    branch whose nominal answer stayed least-squares and misses by more than 1e-3 (the
+///    norm of the position and rotation errors, m and rad) is out of reach, and gets 5
+///    iterations to polish its least-squares answer;
 /// 4. the branch check: each singular measure of the result (on the nominal model) has the
 ///    sign that branch b's solutions have, unless it lies within singular_band of zero, where
 ///    the exact and nominal models' singularities differ and the sides are not defined;
 /// 5. two branches that reached one solution: the one that moved less keeps it.
-/// For paths and seeds, refine.hpp also refines from any start (a previous solution).
-/// solve carries the 8 branches side by side, one per SIMD lane (refine_lanes.hpp, and
-/// URStackSolver::solve_branches for the nominal solver); solve_branch is the scalar path
-/// (the C++ tests compare the two).
 /// A solution that fails 3, 4 or 5 is flagged is_ls (its figures say why). Near singularities
 /// the exact model may have solutions no nominal branch leads to (a general 6R has up to 16);
-/// those are not searched for. No heap allocation.
+/// those are not searched for: refine() from a seed or a previous solution finds them.
+/// solve carries the 8 branches side by side, one per SIMD lane (refine_lanes.hpp, and
+/// URStackSolver::solve_branches for the nominal solver); solve_branch is the scalar path
+/// (the C++ tests compare the two). No heap allocation.
 template <typename T> class CalibratedURSolver {
  public:
-  CalibratedURSolver(const Kinematics<T>& exact, const Kinematics<T>& nominal,
+  CalibratedURSolver(const Kinematics<T>& exact, const Kinematics<T>& nominal_kin,
                      const CalibratedOptions<T>& options = {})
-      : exact_(exact), nominal_(nominal), opt_(options) {
+      : exact_(exact), nominal_(nominal_kin), opt_(options) {
     // The sides of each branch: fixed by the order in which the solver returns each
     // subproblem's two roots, so one regular pose tells them (tests/cpp checks this on
     // random poses).
     Vec6<T> q_regular;
     q_regular << T(0.3), T(-1.0), T(1.0), T(-0.5), T(1.0), T(0.2);
-    const Pose<T> X = fwdkin(nominal, q_regular);
-    const SolutionSet<Vec6<T>, 8> Q = this->nominal().solve(X.R, X.p);
-    for (int b = 0; b < 8; ++b) side_[b] = singular_measures(nominal, Q[b]);
+    const Pose<T> X = fwdkin(nominal_kin, q_regular);
+    const SolutionSet<Vec6<T>, 8> Q = nominal().solve(X.R, X.p);
+    for (int b = 0; b < 8; ++b) side_[b] = singular_measures(nominal_kin, Q[b]);
   }
   explicit CalibratedURSolver(const Kinematics<T>& exact, const CalibratedOptions<T>& options = {})
       : CalibratedURSolver(exact, nearest_ur_model(exact), options) {}
@@ -245,8 +247,8 @@ template <typename T> class CalibratedURSolver {
   }
 
   /// Iterations for a start: where the nominal solver had only a least-squares answer and the
-  /// exact model misses by more than 1e-3 (m + rad), out of reach by more than a refinement
-  /// could close, a few to polish the least-squares answer.
+  /// exact model misses by more than 1e-3 (squared_error > 1e-6), out of reach by more than a
+  /// refinement could close, a few to polish the least-squares answer.
   int budget(bool nominal_ls, T squared_error) const {
     return nominal_ls && squared_error > T(1e-6) ? std::min(opt_.max_iterations, 5)
                                                  : opt_.max_iterations;
