@@ -218,10 +218,11 @@ void test_refine() {
 }
 
 // A calibrated UR5e (DH perturbed by 0.2 deg in alpha, 2 mm in a and d, 0.1 deg offsets):
-// every solution not flagged reproduces the pose on the exact model to 1e-12, no two of them
-// coincide, and the generating q is among them for at least 99% of poses (the others lie
-// near singularities, where the exact model's solutions need not follow the nominal branches).
-void test_calibrated() {
+// every solution not flagged reproduces the pose on the exact model (to 1e-12 in double, to
+// float's refine_tol 7.6e-6), no two of them coincide, and the generating q is among them for
+// at least 99% (double) or 98% (float) of poses: the others lie near singularities, where
+// the exact model's solutions need not follow the nominal branches. Measured: 99.5%, 99.0%.
+template <typename T> void test_calibrated(double pose_tol, double joint_tol, double least) {
   std::mt19937 rng(5);
   std::normal_distribution<double> N(0.0, 1.0);
   const double deg = 3.141592653589793 / 180, h = 90 * deg;
@@ -233,34 +234,39 @@ void test_calibrated() {
     alpha[j] += 0.2 * deg * N(rng), a[j] += 2e-3 * N(rng), d[j] += 2e-3 * N(rng);
     theta[j] = 0.1 * deg * N(rng);
   }
-  const Kinematics<double> exact = dh_to_kin(alpha, a, d, theta);
-  const CalibratedURSolver<double> solver(exact);
+  const Kinematics<double> exact_d = dh_to_kin(alpha, a, d, theta);
+  Kinematics<T> exact;
+  exact.H = exact_d.H.cast<T>(), exact.P = exact_d.P.cast<T>();
+  exact.R_6T = exact_d.R_6T.cast<T>();
+  const CalibratedURSolver<T> solver(exact);
   const int n = 1000;
   int found = 0;
   for (int c = 0; c < n; ++c) {
-    const Vec6d q = random_q<double>(rng);
-    const Pose<double> X = fwdkin(exact, q);
+    const Vec6<T> q = random_q<T>(rng);
+    const Pose<T> X = fwdkin(exact, q);
     const auto sol = solver.solve(X.R, X.p);
     bool hit = false;
     for (int i = 0; i < 8; ++i) {
       if (sol.is_ls[i]) continue;
-      const Pose<double> Y = fwdkin(exact, sol.sol[i].q);
-      CHECK((Y.p - X.p).norm() <= 1e-12 && sol.sol[i].converged, "case %d branch %d: %g m", c,
-            i, (Y.p - X.p).norm());
+      const double miss = double((fwdkin(exact, sol.sol[i].q).p - X.p).norm());
+      CHECK(miss <= pose_tol && sol.sol[i].converged, "case %d branch %d: %g m", c, i, miss);
       double e = 0;
-      for (int j = 0; j < 6; ++j) e = std::max(e, std::abs(wrap_to_pi(sol.sol[i].q[j] - q[j])));
-      hit = hit || e < 1e-9;
+      for (int j = 0; j < 6; ++j)
+        e = std::max(e, double(std::abs(wrap_to_pi(sol.sol[i].q[j] - q[j]))));
+      hit = hit || e < joint_tol;
       for (int k = 0; k < i; ++k) {
         double gap = 0;
         for (int j = 0; j < 6; ++j)
-          gap = std::max(gap, std::abs(wrap_to_pi(sol.sol[i].q[j] - sol.sol[k].q[j])));
-        CHECK(sol.is_ls[k] || gap >= 1e-7, "case %d: branches %d and %d coincide", c, k, i);
+          gap = std::max(gap, double(std::abs(wrap_to_pi(sol.sol[i].q[j] - sol.sol[k].q[j]))));
+        CHECK(sol.is_ls[k] || gap >= double(solver.options().same_tol),
+              "case %d: branches %d and %d coincide", c, k, i);
       }
     }
     found += hit;
   }
-  CHECK(found >= 0.99 * n, "generating q found for %d of %d poses", found, n);
-  std::printf("calibrated: generating q found for %d of %d poses\n", found, n);
+  CHECK(found >= least * n, "generating q found for %d of %d poses", found, n);
+  std::printf("calibrated<%s>: generating q found for %d of %d poses\n",
+              sizeof(T) == 8 ? "double" : "float", found, n);
 }
 
 // The lanes arithmetic (refine_lanes.hpp) against the scalar one it mirrors: frames, the
@@ -492,7 +498,8 @@ int main() {
   test_stack<double>(1e-9);
   test_stack<float>(2e-2);
   test_refine();
-  test_calibrated();
+  test_calibrated<double>(1e-12, 1e-9, 0.99);
+  test_calibrated<float>(8e-6, 1e-3, 0.98);
   test_branch_sides();
   test_lanes_match_scalar();
   test_branches<double>();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "geoik/nearest_ur.hpp"
@@ -20,7 +21,9 @@ template <typename T> struct CalibratedOptions {
   int max_iterations = 50;    // Levenberg-Marquardt evaluations per branch
   int corrections = 3;        // pose-correction steps of the nominal solver before refining
   T singular_band = T(0.01);  // within this of a singularity a branch's side is not checked
-  T same_tol = T(1e-7);       // rad: refined solutions closer than this are one solution
+  // rad: refined solutions closer than this are one solution. An answer within tol of the
+  // pose can be off by sqrt(tol) in q near a fold: 1e-7 in double, 2.8e-4 in float.
+  T same_tol = std::sqrt(refine_tol<T>()) / T(10);
   T fold_nudge = T(0.04);     // rad between the starts of two branches that a fold merged
 };
 
