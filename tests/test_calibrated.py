@@ -14,6 +14,7 @@ from geoik.poses import transform
 from helpers import random_q
 
 ALPHA, A, D = nominal_dh("ur5e")
+SAME_TOL_TEST = 1e-7  # rad: calibrated.SAME_TOL, what counts as one solution
 
 
 def calibration(seed):
@@ -230,3 +231,30 @@ def test_every_preset_calibrated(name):
     robot = geoik.URRobot.from_dh(*perturbed_dh(name, np.random.default_rng(75)))
     assert isinstance(robot, CalibratedURRobot)
     check_round_trip(robot, 300, 76, 0.98)
+
+
+def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
+    # At q5 = 0 the generating q is often none of the 8 branches' solutions (the nominal
+    # wrist families split into more exact solutions than branches); ik_all also starts
+    # along each near-singular branch's family. Measured on these 300 poses: 34% among the
+    # 8, 92.7% with ik_all (448 rows a pose, 2pi variants included); every row exact, none
+    # listed twice.
+    robot = geoik.URRobot.from_dh(*calibration(5))
+    s = posesets.wrist(robot, 300, np.random.default_rng(66))
+    in_8 = in_all = 0
+    for R, p, q in zip(s.R, s.p, s.q):
+        sol = robot.ik(R, p)
+        every = robot.ik_all(R, p)
+        check_exact(robot, R[None], p[None], every.q[None], every.is_ls[None])
+        gap = np.abs(every.q[:, None] - every.q[None]).max(-1)  # 2pi variants differ
+        assert (gap + np.eye(len(gap)) * 9 > SAME_TOL_TEST).all()
+        in_8 += recovered(sol.q[None], sol.is_ls[None], q[None])[0]
+        in_all += (np.abs(every.q - q).max(-1) < 1e-7).any()
+    assert in_all >= 0.85 * len(s.p) and in_all > in_8 + 0.4 * len(s.p), (in_8, in_all)
+    # Away from the wrist singularity nothing is added.
+    q = random_q(np.random.default_rng(77), 50)
+    q = q[np.abs(np.sin(q[:, 4])) > 0.3]
+    for R, p in zip(*robot.fk(q)):
+        sol = robot.ik(R, p)
+        assert len(robot.ik_all(R, p).q) == sum(
+            len(lim.variants(sol.q[b], robot.limits)) for b in range(8) if not sol.is_ls[b])

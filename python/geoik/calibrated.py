@@ -15,7 +15,7 @@ from . import _pose_input as pose_in
 from . import _validate as v
 from . import limits as lim
 from .jacobian import jacobian
-from .kinematics import Kinematics, fwdkin
+from .kinematics import Kinematics, fwdkin, rot
 from .metrics import wrapped
 from .results import IKSolutions
 from .ur_robot import URRobot
@@ -27,6 +27,8 @@ SINGULAR_BAND = 0.01    # within this of a singularity a branch's side is not ch
 SAME_TOL = 1e-7         # rad: refined solutions closer than this are one solution
 FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold merged
 NEAR_UR_TOL = 0.05      # rad between the axes that should be parallel, m between lines
+WRIST_NEAR = 0.1        # |sin q5| under which ik_all also searches a branch's wrist family
+FAMILY_STARTS = 16      # starts along each such family
 
 
 class IKRefined(NamedTuple):
@@ -117,6 +119,50 @@ class CalibratedURRobot(URRobot):
         q, conv = _core.refine(k.H, k.P, k.R_6T, R, p, Q, REFINE_TOL, REFINE_TOL,
                                MAX_ITERATIONS)[:2]
         return q.reshape(leading + (6,)), conv.reshape(leading)
+
+    def ik_all(self, *pose, least_squares=False):
+        """URRobot.ik_all on the exact model, and with it the exact solutions that exist only
+        next to the wrist singularity. Where a branch has |sin q5| < WRIST_NEAR, the nominal
+        model's wrist family through it (q4 and q6 turning against each other, the pose
+        unchanged at q5 = 0) is started at FAMILY_STARTS points and each refined on the exact
+        model: the family splits into isolated exact solutions, more of them than branches
+        (a general 6R has up to 16). Those found, distinct from the others (SAME_TOL), are
+        listed with the branch whose family led to them."""
+        sol = self._one_pose_ik(pose)
+        keep = [b for b in range(8) if least_squares or not sol.is_ls[b]]
+        extra_q, extra_b = self._wrist_family_solutions(pose, sol)
+        return self._variants(np.concatenate([sol.q[keep], extra_q]),
+                              np.concatenate([sol.is_ls[keep], np.zeros(len(extra_b), bool)]),
+                              keep + extra_b)
+
+    def _wrist_family_solutions(self, pose, sol):
+        near = [b for b in range(8) if abs(np.sin(sol.q[b, 4])) < WRIST_NEAR]
+        if not near:
+            return np.zeros((0, 6)), []
+        R, p, _, _ = pose_in.poses(pose, "raise", False)
+        h4, h5, h6 = self.kin.H[:, 3], self.kin.H[:, 4], self.kin.H[:, 5]
+        t = np.linspace(-np.pi, np.pi, FAMILY_STARTS, endpoint=False)
+        starts, labels = [], []
+        for b in near:
+            q = sol.q[b]
+            # At q5 = 0 (or pi) axis 6 lies along +-axis 4: q4 + s t, q6 - t keep the pose.
+            s = np.sign(h4 @ rot(h5, q[4]) @ h6)
+            family = np.repeat(q[None], len(t), axis=0)
+            family[:, 3] += s * t
+            family[:, 5] -= t
+            starts.append(family)
+            labels += [b] * len(t)
+        starts = np.concatenate(starts)
+        q_r, conv = self.refine_from(np.repeat(R, len(starts), axis=0),
+                                     np.repeat(p, len(starts), axis=0), starts)
+        known = [q for q, ls in zip(sol.q, sol.is_ls) if not ls]
+        extra_q, extra_b = [], []
+        for q, ok, b in zip(q_r, conv, labels):
+            if ok and all(np.abs(wrapped(q - k)).max() >= SAME_TOL for k in known):
+                known.append(q)
+                extra_q.append(q)
+                extra_b.append(b)
+        return np.array(extra_q).reshape(-1, 6), extra_b
 
     def _toward_seed(self, pose, sol, seed, metric, weights):
         """The seed refined on the exact model replaces, where it converges, the solution

@@ -210,21 +210,29 @@ class URRobot:
         variants included (up to 8 x 2^5 on a UR with the ROS limits), without enumerating
         what the limits exclude. Exact solutions only unless least_squares. Solutions that
         coincide (merged branches at a singular pose) are listed once. Returns IKAll."""
+        sol = self._one_pose_ik(pose)
+        keep = [b for b in range(8) if least_squares or not sol.is_ls[b]]
+        return self._variants(sol.q[keep], sol.is_ls[keep], keep)
+
+    def _one_pose_ik(self, pose):
         sol = self.ik(*pose)
         if sol.q.ndim != 2:
             raise ValueError("ik_all takes one pose; use ik_closest or ik for stacks")
-        rows, flags, branches = [], [], []
-        for b in range(8):
-            if sol.is_ls[b] and not least_squares:
-                continue
-            for q in lim.variants(sol.q[b], self.limits):
-                if any(np.abs(q - r).max() <= 1e-12 for r in rows):
-                    continue
-                rows.append(q)
-                flags.append(sol.is_ls[b])
-                branches.append(b)
-        return IKAll(np.array(rows).reshape(-1, 6), np.array(flags, dtype=bool),
-                     np.array(branches, dtype=int))
+        return sol
+
+    def _variants(self, Q, is_ls, branch):
+        """IKAll of solutions Q (M, 6) with their flags and branches: every 2pi variant
+        within the limits, each listed once."""
+        rows, flags, branches = np.zeros((0, 6)), [], []
+        for q_b, ls, b in zip(Q, is_ls, branch):
+            # One solution's variants differ by 2pi; only another's can repeat them.
+            v = lim.variants(q_b, self.limits)
+            if len(rows):
+                v = v[np.abs(v[:, None] - rows[None]).max(-1).min(-1) > 1e-12]
+            rows = np.concatenate([rows, v])
+            flags += [ls] * len(v)
+            branches += [b] * len(v)
+        return IKAll(rows, np.array(flags, dtype=bool), np.array(branches, dtype=int))
 
     def ik_closest(self, *pose, q_seed, metric="l2", weights=None):
         """The solution within self.limits nearest q_seed, for one pose or a stack.
