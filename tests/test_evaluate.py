@@ -124,6 +124,8 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     # An analytic solver that ignores the calibration misses the real arm by millimetres.
     assert cal["nominal_analytic"]["position"]["median"] > 1e-4
     assert all(s["wrong"] == 0 and s["position"]["max"] <= 1e-12 for s in cal["sets"].values())
+    wrist = next(s for name, s in cal["sets"].items() if name.startswith("wrist"))
+    assert wrist["found_ik_all"] > wrist["found"]
 
     report = (tmp_path / "report.md").read_text()
     assert report.count("![") == 3 and "## Singular and unreachable poses" in report

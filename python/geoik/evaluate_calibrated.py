@@ -18,6 +18,7 @@ from .ur_robot import URRobot
 
 SUCCESS_TOL = 1e-6
 CALIBRATIONS = 3
+WRIST_IK_ALL = 100  # wrist-singular poses per calibration also solved by ik_all (~8 ms each)
 
 
 def _summary(x):
@@ -72,7 +73,13 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
         nominal_ori.append(ori[:, 0])
         for make in (posesets.wrist, posesets.elbow, posesets.shoulder):
             s = make(robot, n_sets, rng)
-            sets.setdefault(s.name, []).append(_solve(robot, s.R, s.p, s.q)[0])
+            part = _solve(robot, s.R, s.p, s.q)[0]
+            if make is posesets.wrist:  # ik_all also searches the split wrist families
+                k = min(len(s.p), WRIST_IK_ALL)
+                part["found_ik_all"] = np.array([
+                    (np.abs(robot.ik_all(s.R[i], s.p[i]).q - s.q[i]).max(-1) < SUCCESS_TOL).any()
+                    for i in range(k)])
+            sets.setdefault(s.name, []).append(part)
         # A numerical solver's way: one solution per call, from a random start.
         starts = rng.uniform(-np.pi, np.pi, (min(n, 500), 6))
         t = time.perf_counter()
@@ -89,7 +96,10 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
                 "orientation": _summary(cat("orientation")),
                 "wrong": int(sum(r["wrong"] for r in rows)),
                 "nan": int(sum(r["nan"] for r in rows)),
-                "iterations_mean": float(cat("iterations").mean())}
+                "iterations_mean": float(cat("iterations").mean()),
+                **({"found_ik_all": float(cat("found_ik_all").mean()),
+                    "poses_ik_all": int(sum(len(r["found_ik_all"]) for r in rows))}
+                   if "found_ik_all" in rows[0] else {})}
 
     return {
         "robot": name, "calibrations": CALIBRATIONS,

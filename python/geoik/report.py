@@ -141,9 +141,12 @@ def _calibrated(c):
                     _ns(lm["python_ns_per_call"])]])
     out += ["", "Next to the singularities (poses made at the nominal model's singular "
             "joints, on the exact arm):", ""]
-    out += _table(["poses", "n", "found", "sol/pose", "pos max (m)", "ori max (rad)", "wrong"],
+    out += _table(["poses", "n", "found", "sol/pose", "pos max (m)", "ori max (rad)", "wrong",
+                   "found by ik_all"],
                   [[name, s["poses"], f"{s['found']:.2%}", f"{s['solutions_per_pose']:.2f}",
-                    _e(s["position"]["max"]), _e(s["orientation"]["max"]), s["wrong"]]
+                    _e(s["position"]["max"]), _e(s["orientation"]["max"]), s["wrong"],
+                    f"{s['found_ik_all']:.2%} of {s['poses_ik_all']}" if "found_ik_all" in s
+                    else "-"]
                    for name, s in c["sets"].items()])
     return out
 
