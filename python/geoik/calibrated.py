@@ -1,5 +1,6 @@
-"""Calibrated, nearly UR-structured arms: the analytic solution of the nearest UR model, then
-Levenberg-Marquardt on the exact model (cpp/include/geoik/refine.hpp) for every branch.
+"""Calibrated, nearly UR-structured arms: every branch of the nearest UR model's analytic
+solution carried to the exact model by pose correction, then refined by Levenberg-Marquardt
+(cpp/include/geoik/calibrated_ik.hpp).
 
 A factory calibration turns UR's nominal DH into slightly different numbers: axes 2, 3, 4 off
 parallel by tenths of a degree, offsets by millimetres, and for nearly parallel axes DH d
@@ -15,7 +16,7 @@ from . import _pose_input as pose_in
 from . import _validate as v
 from . import limits as lim
 from .jacobian import jacobian
-from .kinematics import Kinematics, fwdkin, rot
+from .kinematics import Kinematics, dh_to_kin, fwdkin, rot
 from .metrics import wrapped
 from .results import IKSolutions
 from .ur_robot import URRobot
@@ -236,5 +237,4 @@ def robot_from_kinematics(kin, name=None, limits=None):
 def from_dh(alpha, a, d, theta=None, name=None, limits=None):
     """A robot from DH parameters, nominal or calibrated (as the UR controller reports them):
     see robot_from_kinematics."""
-    from .kinematics import dh_to_kin
     return robot_from_kinematics(dh_to_kin(alpha, a, d, theta), name=name, limits=limits)
