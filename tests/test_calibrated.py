@@ -8,13 +8,12 @@ import pytest
 import geoik
 from geoik import limits as lim
 from geoik import paths, posesets
-from geoik.calibrated import CalibratedURRobot, nominal_dh, perturbed_dh
+from geoik.calibrated import SAME_TOL, CalibratedURRobot, nominal_dh, perturbed_dh
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
 from helpers import random_q
 
 ALPHA, A, D = nominal_dh("ur5e")
-SAME_TOL_TEST = 1e-7  # rad: calibrated.SAME_TOL, what counts as one solution
 
 
 def calibration(seed):
@@ -247,7 +246,7 @@ def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
         every = robot.ik_all(R, p)
         check_exact(robot, R[None], p[None], every.q[None], every.is_ls[None])
         gap = np.abs(every.q[:, None] - every.q[None]).max(-1)  # 2pi variants differ
-        assert (gap + np.eye(len(gap)) * 9 > SAME_TOL_TEST).all()
+        assert (gap + np.eye(len(gap)) * 9 > SAME_TOL).all()
         in_8 += recovered(sol.q[None], sol.is_ls[None], q[None])[0]
         in_all += (np.abs(every.q - q).max(-1) < 1e-7).any()
     assert in_all >= 0.85 * len(s.p) and in_all > in_8 + 0.4 * len(s.p), (in_8, in_all)
@@ -258,3 +257,14 @@ def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
         sol = robot.ik(R, p)
         assert len(robot.ik_all(R, p).q) == sum(
             len(lim.variants(sol.q[b], robot.limits)) for b in range(8) if not sol.is_ls[b])
+
+
+def test_refine_from_checks_its_start():
+    robot = geoik.URRobot.from_dh(*calibration(14))
+    R, p = robot.fk(np.array([0.3, -1.0, 1.0, -0.5, 1.0, 0.2]))
+    q, ok = robot.refine_from(R, p, [0.31, -1.0, 1.0, -0.5, 1.0, 0.2])
+    assert ok and np.abs(wrapped(q - [0.3, -1.0, 1.0, -0.5, 1.0, 0.2])).max() < 1e-9
+    with pytest.raises(ValueError, match=r"Expected `q_start` to have shape \(6,\), got \(5,\)"):
+        robot.refine_from(R, p, np.zeros(5))
+    with pytest.raises(ValueError, match=r"`q_start` must be finite"):
+        robot.refine_from(R, p, [np.nan] * 6)

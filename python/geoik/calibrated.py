@@ -114,12 +114,21 @@ class CalibratedURRobot(URRobot):
         of R (..., 3, 3), p (..., 3): the exact solution nearest a seed or a previous joint
         vector. Returns (q, converged), q wrapped to [-pi, pi]; no branch check."""
         R, p, leading, _ = pose_in.poses((R, p), "raise", False)
-        Q = np.ascontiguousarray(np.broadcast_to(q_start, leading + (6,)).reshape(-1, 1, 6),
-                                 dtype=float)
+        q_start = v.as_float_array(q_start, "q_start")
+        if q_start.shape not in ((6,), leading + (6,)):
+            wanted = "(6,)" + (f" or {leading + (6,)}" if leading else "")
+            raise ValueError(f"Expected `q_start` to have shape {wanted}, got {q_start.shape}")
+        v.check_finite(q_start, "q_start")
+        q, conv = self._refine(R, p, np.broadcast_to(q_start, leading + (6,)).reshape(-1, 6))
+        return q.reshape(leading + (6,)), conv.reshape(leading)
+
+    def _refine(self, R, p, Q):
+        """refine_from for poses R (N, 3, 3), p (N, 3) already checked, starts Q (N, 6)."""
         k = self.exact
+        Q = np.ascontiguousarray(Q, dtype=float).reshape(-1, 1, 6)
         q, conv = _core.refine(k.H, k.P, k.R_6T, R, p, Q, REFINE_TOL, REFINE_TOL,
                                MAX_ITERATIONS)[:2]
-        return q.reshape(leading + (6,)), conv.reshape(leading)
+        return q.reshape(-1, 6), conv.reshape(-1)
 
     def ik_all(self, *pose, least_squares=False):
         """URRobot.ik_all on the exact model, and with it the exact solutions that exist only
@@ -154,8 +163,8 @@ class CalibratedURRobot(URRobot):
             starts.append(family)
             labels += [b] * len(t)
         starts = np.concatenate(starts)
-        q_r, conv = self.refine_from(np.repeat(R, len(starts), axis=0),
-                                     np.repeat(p, len(starts), axis=0), starts)
+        q_r, conv = self._refine(np.repeat(R, len(starts), axis=0),
+                                 np.repeat(p, len(starts), axis=0), starts)
         known = [q for q, ls in zip(sol.q, sol.is_ls) if not ls]
         extra_q, extra_b = [], []
         for q, ok, b in zip(q_r, conv, labels):
@@ -171,12 +180,13 @@ class CalibratedURRobot(URRobot):
         has solutions that no branch of the nominal one leads to (its nominal wrist families
         split into isolated solutions, and a general 6R has up to 16), and the seed's own is
         the one a caller wants."""
-        R, p, leading, _ = pose_in.poses(pose, "raise", False)
+        R, p, _, _ = pose_in.poses(pose, "raise", False)
         seed = seed.reshape(-1, 6)
-        q_s, conv = self.refine_from(R, p, seed)
+        q_s, conv = self._refine(R, p, seed)
         Q = sol.q.reshape(-1, 8, 6).copy()
         flags = sol.is_ls.reshape(-1, 8).copy()
-        cost = lambda q: _seed_distance(q, seed[:, None], self.limits, metric, weights)
+        cost = lambda q: lim.nearest_distance(q, seed[:, None], self.limits, metric,
+                                              weights)[1]
         slot = np.abs(wrapped(Q - q_s[:, None])).max(-1).argmin(-1)
         rows = np.arange(len(Q))
         better = conv & (cost(q_s[:, None])[:, 0] < np.where(flags[rows, slot], np.inf,
@@ -184,13 +194,6 @@ class CalibratedURRobot(URRobot):
         Q[rows[better], slot[better]] = q_s[better]
         flags[rows[better], slot[better]] = False
         return IKSolutions(Q.reshape(sol.q.shape), flags.reshape(sol.is_ls.shape))
-
-
-def _seed_distance(Q, seed, limits, metric, weights):
-    """ik_closest's distance of each solution Q (..., M, 6) from its seed (..., 1, 6): the
-    nearest 2pi shift within the limits; inf where none fits."""
-    shifted, feasible = lim.nearest(Q, seed, limits)
-    return np.where(feasible, lim.distance(shifted - seed, metric, weights), np.inf)
 
 
 class _ExactHolder:

@@ -20,7 +20,6 @@ import time
 import numpy as np
 
 from . import metrics, microbench, peers, posesets, reference
-from .evaluate_calibrated import calibrated
 from .presets import robot as preset, robots
 
 SUCCESS_TOL = 1e-6
@@ -238,6 +237,7 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
                                            for s in solver_list}
 
     stage("calibrated arm")
+    from .evaluate_calibrated import calibrated  # it takes this module's rules
     results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
                                        seed=seed + 3)
 

@@ -13,21 +13,12 @@ import numpy as np
 
 from . import metrics, posesets
 from .calibrated import perturbed_dh
+from .evaluate import SUCCESS_TOL, VALID_TOL, _summary
 from .metrics import wrapped
 from .ur_robot import URRobot
 
-SUCCESS_TOL = 1e-6
 CALIBRATIONS = 3
 WRIST_IK_ALL = 100  # wrist-singular poses per calibration also solved by ik_all (~8 ms each)
-
-
-def _summary(x):
-    x = np.asarray(x, dtype=float)
-    x = x[np.isfinite(x)]
-    if x.size == 0:
-        return {"median": None, "p95": None, "max": None}
-    return {"median": float(np.median(x)), "p95": float(np.percentile(x, 95)),
-            "max": float(x.max())}
 
 
 def _found(Q, is_ls, q):
@@ -45,7 +36,7 @@ def _solve(robot, R, p, q):
     return {"found": _found(info.q, info.is_ls, q),
             "solutions": claims.sum(-1),
             "position": pos[claims], "orientation": ori[claims],
-            "wrong": int(np.sum(claims & (np.fmax(pos, ori) > 1e-6))),
+            "wrong": int(np.sum(claims & (np.fmax(pos, ori) > VALID_TOL))),
             "nan": int(np.sum(~np.isfinite(info.q).all(-1))),
             "iterations": info.iterations}, seconds
 

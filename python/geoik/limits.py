@@ -85,6 +85,13 @@ def nearest(Q, seed, limits):
     return Q + TWO_PI * np.where(feasible[..., None], k, 0.0), feasible
 
 
+def nearest_distance(Q, seed, limits, metric="l2", weights=None):
+    """nearest() and the distance of each shifted row from its seed: (shifted, distance
+    (...)), the distance inf where no shift fits the limits. ik_closest's measure."""
+    shifted, feasible = nearest(Q, seed, limits)
+    return shifted, np.where(feasible, distance(shifted - seed, metric, weights), np.inf)
+
+
 def distance(dq, metric="l2", weights=None):
     """Distance of joint moves dq (..., 6): "l1" sum, "l2" Euclidean, "linf" the largest
     move, each of |dq_j| times weights_j (default 1)."""

@@ -97,8 +97,7 @@ class URRobot:
         flat_seed = seed.reshape(-1, 6)
         for i, b in zip(*np.nonzero(singular.reshape(-1, 8))):
             def distance(q, s=flat_seed[i]):
-                shifted, ok = lim.nearest(q, s, self.limits)
-                return lim.distance(shifted - s, metric, weights) if ok else np.inf
+                return lim.nearest_distance(q, s, self.limits, metric, weights)[1]
             Q[i, b] = nearest_member(self.kin, pose_R[i], pose_p[i], Q[i, b], flat_seed[i],
                                      distance)
         return IKSolutions(Q.reshape(sol.q.shape), sol.is_ls)
@@ -257,9 +256,8 @@ class URRobot:
         v.check_finite(seed, "q_seed")
         seed = np.broadcast_to(seed, leading + (6,))
         sol = self._toward_seed(pose, sol, seed, metric, weights)
-        shifted, feasible = lim.nearest(sol.q, seed[..., None, :], self.limits)
-        d = np.where(feasible, lim.distance(shifted - seed[..., None, :], metric, weights),
-                     np.inf)
+        shifted, d = lim.nearest_distance(sol.q, seed[..., None, :], self.limits, metric,
+                                          weights)
         exact = np.where(sol.is_ls, np.inf, d)
         use_exact = np.isfinite(exact.min(axis=-1))
         best = np.where(use_exact, exact.argmin(axis=-1), d.argmin(axis=-1))
