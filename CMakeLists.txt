@@ -25,6 +25,9 @@ target_include_directories(geoik INTERFACE
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(geoik INTERFACE Eigen3::Eigen)
 target_compile_features(geoik INTERFACE cxx_std_17)
+# One pose and a stack run the same lane code; with contraction off the compiler fuses no
+# multiply-add on its own, so both give the same bits (the kernels' own FMAs are explicit).
+target_compile_options(geoik INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 
 if(GEOIK_NATIVE)
   add_compile_options(-march=native)

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -105,10 +106,46 @@ template <typename T> void BM_ur_ik_branch(benchmark::State& state) {
   ring(state, [&](int i) { return solver.solve_branch(P.pose[i].R, P.pose[i].p, i % 8); });
 }
 
+// The yardstick: the same arm's forward kinematics in plain C++ (arrays, glibc sin and cos,
+// the POE chain written out), one joint vector of the ring per item.
+template <typename T> void BM_fk_plain(benchmark::State& state) {
+  const auto& P = problems<T>();
+  T H[6][3], Pc[7][3], R6[3][3];
+  for (int j = 0; j < 6; ++j)
+    for (int r = 0; r < 3; ++r) H[j][r] = P.kin.H(r, j);
+  for (int j = 0; j < 7; ++j)
+    for (int r = 0; r < 3; ++r) Pc[j][r] = P.kin.P(r, j);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R6[r][c] = P.kin.R_6T(r, c);
+  ring(state, [&](int i) {
+    const T q[6] = {P.a[i][0], P.a[i][1], P.a[i][2], P.b[i][0], P.b[i][1], P.b[i][2]};
+    std::array<T, 12> out;  // R (3, 3) then p
+    T R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, p[3] = {Pc[0][0], Pc[0][1], Pc[0][2]};
+    for (int j = 0; j < 6; ++j) {
+      const T c = std::cos(q[j]), s = std::sin(q[j]), v = 1 - c, *k = H[j];
+      // R(k, q) by Rodrigues, then R = R R(k, q) and p += R p_{j,j+1}.
+      const T A[3][3] = {{c + v * k[0] * k[0], v * k[0] * k[1] - s * k[2], v * k[0] * k[2] + s * k[1]},
+                         {v * k[1] * k[0] + s * k[2], c + v * k[1] * k[1], v * k[1] * k[2] - s * k[0]},
+                         {v * k[2] * k[0] - s * k[1], v * k[2] * k[1] + s * k[0], c + v * k[2] * k[2]}};
+      T N[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int cc = 0; cc < 3; ++cc) N[r][cc] = R[r][0] * A[0][cc] + R[r][1] * A[1][cc] + R[r][2] * A[2][cc];
+      for (int r = 0; r < 3; ++r) {
+        for (int cc = 0; cc < 3; ++cc) R[r][cc] = N[r][cc];
+        p[r] += R[r][0] * Pc[j + 1][0] + R[r][1] * Pc[j + 1][1] + R[r][2] * Pc[j + 1][2];
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int cc = 0; cc < 3; ++cc) out[3 * r + cc] = R[r][0] * R6[0][cc] + R[r][1] * R6[1][cc] + R[r][2] * R6[2][cc];
+    out[9] = p[0], out[10] = p[1], out[11] = p[2];
+    return out;
+  });
+}
+
 // The SIMD stack solver, all 8 solutions of every pose of the ring.
 template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
   const auto& P = problems<T>();
-  const URStackSolver<T> solver(P.kin);
+  const URSolver<T> solver(P.kin);
   stack<T>(state, 48 * kRing, [&](T* Q, bool* is_ls) {
     solver.solve(kRing, P.R_rows.data(), P.p_rows.data(), Q, is_ls);
   });
@@ -117,10 +154,10 @@ template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
 // One branch of every pose of the ring, in SIMD lanes, the branch changing each iteration.
 template <typename T> void BM_ur_ik_branch_stack(benchmark::State& state) {
   const auto& P = problems<T>();
-  const URStackSolver<T> solver(P.kin);
+  const URSolver<T> solver(P.kin);
   int branch = 0;
   stack<T>(state, 6 * kRing, [&](T* Q, bool* is_ls) {
-    solver.solve_branch(kRing, P.R_rows.data(), P.p_rows.data(), branch, Q, is_ls);
+    solver.solve(kRing, P.R_rows.data(), P.p_rows.data(), Q, is_ls, branch);
     branch = (branch + 1) % 8;
   });
 }
@@ -157,7 +194,7 @@ struct Calibrated {
 // All 8 solutions of a calibrated arm, each refined on its exact model to 1e-12.
 void BM_ur_ik_calibrated(benchmark::State& state) {
   static const Calibrated C;
-  const CalibratedURSolver<double> solver(C.exact);
+  const NearFamilySolver<URFamily, double> solver(C.exact);
   ring(state, [&](int i) { return solver.solve(C.pose[i].R, C.pose[i].p); });
 }
 
@@ -170,6 +207,7 @@ BENCHMARK(BM_sp3<float>);
 BENCHMARK(BM_sp4<double>);
 BENCHMARK(BM_sp4<float>);
 BENCHMARK(BM_fwdkin<double>);
+BENCHMARK(BM_fk_plain<double>);
 BENCHMARK(BM_ur_ik<double>);
 BENCHMARK(BM_ur_ik<float>);
 BENCHMARK(BM_ur_ik_stack<double>);

@@ -2,6 +2,7 @@
 #include <geoik/geoik.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,20 +31,20 @@ template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, con
 template SolutionSet<Vec6d, 8> ur_ik(const Kinematics<double>&, const Mat3d&, const Vec3d&);
 template class URSolver<float>;
 template class URSolver<double>;
+template struct Kinematics<float, 7>;
+template struct Kinematics<double, 7>;
+template Pose<double> fwdkin(const Kinematics<double, 7>&, const VecN<double, 7>&);
 template Refinement<float> refine(const Kinematics<float>&, const Mat3f&, const Vec3f&,
-                                  Vec6f, float, float, int);
+                                  const Vec6f&, float, float, int);
 template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, const Vec3d&,
-                                   Vec6d, double, double, int);
-template class URStackSolver<float>;
-template class URStackSolver<double>;
-template class CalibratedURSolver<float>;
-template class CalibratedURSolver<double>;
-template Kinematics<float> nearest_ur_model(const Kinematics<float>&, float);
-template Kinematics<double> nearest_ur_model(const Kinematics<double>&, double);
-template SingularMeasures<float> singular_measures(const Kinematics<float>&, const Vec6f&);
-template SingularMeasures<double> singular_measures(const Kinematics<double>&, const Vec6d&);
-template Kinematics<float> to_ur_form(const Kinematics<float>&, float, float);
-template Kinematics<double> to_ur_form(const Kinematics<double>&, double, double);
+                                   const Vec6d&, double, double, int);
+template class NearFamilySolver<URFamily, float>;
+template class NearFamilySolver<URFamily, double>;
+template Formed<float, 6> URFamily::form(const Kinematics<float>&, double);
+template Formed<double, 6> URFamily::form(const Kinematics<double>&, double);
+template Kinematics<float> URFamily::nearest(const Kinematics<float>&);
+template Kinematics<double> URFamily::nearest(const Kinematics<double>&);
+template Kinematics<double> compact(const Kinematics<double>&);
 template Kinematics<float> dh_to_kin(const Vec6f&, const Vec6f&, const Vec6f&, const Vec6f&);
 template Kinematics<double> dh_to_kin(const Vec6d&, const Vec6d&, const Vec6d&, const Vec6d&);
 template Eigen::Array<float, 32, 1> atan2_array(const Eigen::Array<float, 32, 1>&,
@@ -95,10 +96,19 @@ template <typename T> void test_no_malloc() {
   sink = sink + ur_ik(kin, X.R, X.p)[0][0];
   sink = sink + fwdkin(kin, q).p[0];
   sink = sink + refine(kin, X.R, X.p, q, T(1e-5), T(1e-5)).q[0];
-  sink = sink + URSolver<T>(kin).solve_branch(X.R, X.p, 3).first[0];
-  const CalibratedURSolver<T> calibrated(kin, kin);
-  sink = sink + calibrated.solve(X.R, X.p).sol[5].q[0];
-  sink = sink + calibrated.solve_branch(X.R, X.p, 2).first.q[0];
+  const URSolver<T> solver(kin);
+  sink = sink + solver.solve_branch(X.R, X.p, 3).first[0];
+  std::array<T, 9 * 5> R;
+  std::array<T, 3 * 5> p;
+  std::array<T, 48 * 5> Q;
+  std::array<bool, 8 * 5> ls;
+  for (int i = 0; i < 5; ++i)
+    for (int k = 0; k < 9; ++k) R[9 * i + k] = X.R(k / 3, k % 3), p[3 * i + k % 3] = X.p[k % 3];
+  solver.solve(5, R.data(), p.data(), Q.data(), ls.data());  // a stack with a tail
+  sink = sink + Q[47];
+  const NearFamilySolver<URFamily, T> near(kin, kin);
+  sink = sink + near.solve(X.R, X.p).sol[5].q[0];
+  sink = sink + near.solve_branch(X.R, X.p, 2).first.q[0];
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(sink == sink, "a solve returned NaN");
 }
@@ -149,51 +159,58 @@ template <typename T> void test_branches() {
   }
 }
 
-// The SIMD stack solver against the scalar one: every solution and flag, in a stack whose
-// length is not a multiple of the lane count, with wrist-singular, unreachable and NaN poses
-// mixed in (singular lanes beside regular ones take the select paths both ways).
-template <typename T> void test_stack(double tol) {
+// The contract of a lane-generic solver: a pose alone (scalar lane), the same pose anywhere
+// in a stack of any length (SIMD lanes, the last pass padded) and one branch alone give the
+// same bits, with wrist-singular, unreachable, far and NaN poses mixed in (singular lanes
+// beside regular ones take the select paths both ways).
+template <typename T> void test_stack() {
   const Kinematics<T> kin = robots::ur3e<T>();
-  const URStackSolver<T> stack(kin);
-  const int n = 8 * URStackSolver<T>::W + 3;
+  const URSolver<T> solver(kin);
+  constexpr int W = lanes::Pack<T>::size;
+  const int n = 8 * W + 3;
   std::mt19937 rng(29);
-  std::vector<T> R(9 * n), p(3 * n), Q(48 * n), Q1(6 * n);
-  std::unique_ptr<bool[]> ls(new bool[8 * n]), ls1(new bool[n]);
+  std::vector<T> R(9 * n), p(3 * n), Q(48 * n), Q1(48), Qb(6 * n);
+  std::unique_ptr<bool[]> ls(new bool[8 * n]), ls1(new bool[8]), lsb(new bool[n]);
   for (int i = 0; i < n; ++i) {
     Vec6<T> q = random_q<T>(rng);
     if (i % 5 == 1) q[4] = T(0);
     Pose<T> X = fwdkin(kin, q);
     if (i % 7 == 2) X.p *= T(2.5);
+    if (i == 9) X.p *= T(1e30);
     if (i == 5) X.p[1] = std::numeric_limits<T>::quiet_NaN();
     Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = X.R;
     Eigen::Map<Vec3<T>>(p.data() + 3 * i) = X.p;
   }
-  stack.solve(n, R.data(), p.data(), Q.data(), ls.get());
-  for (int b = 0; b < 8; b += 3) {
-    stack.solve_branch(n, R.data(), p.data(), b, Q1.data(), ls1.get());
-    for (int i = 0; i < n; ++i) {
-      bool same = ls1[i] == ls[8 * i + b];
-      for (int k = 0; k < 6; ++k)
-        same = same && (Q1[6 * i + k] == Q[48 * i + 6 * b + k] ||
-                        (std::isnan(Q1[6 * i + k]) && std::isnan(Q[48 * i + 6 * b + k])));
-      CHECK(same, "stack branch %d of pose %d differs from the stack's solution", b, i);
+  const auto same = [](T a, T b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  for (int start : {0, 1, W - 1}) {
+    for (int len : {1, 2, W, W + 1, 3 * W + 2, n - start}) {
+      if (start + len > n) continue;
+      solver.solve(len, R.data() + 9 * start, p.data() + 3 * start, Q.data(), ls.get());
+      int differ = 0;
+      for (int i = 0; i < len; ++i) {
+        lanes::solve_pose(solver, R.data() + 9 * (start + i), p.data() + 3 * (start + i), -1,
+                          Q1.data(), ls1.get());
+        for (int k = 0; k < 48; ++k) differ += !same(Q1[k], Q[48 * i + k]);
+        for (int j = 0; j < 8; ++j) differ += ls1[j] != ls[8 * i + j];
+      }
+      CHECK(differ == 0, "stack [%d, %d): %d values differ from the poses alone", start,
+            start + len, differ);
     }
   }
-  for (int i = 0; i < n; ++i) {
-    const Mat3<T> R_i = Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(&R[9 * i]);
-    const auto sol = stack.scalar().solve(R_i, Vec3<T>(&p[3 * i]));
-    for (int j = 0; j < 8; ++j) {
-      const Eigen::Map<const Vec6<T>> q(&Q[48 * i + 6 * j]);
-      if (i == 5) {
-        CHECK(q.hasNaN(), "NaN pose %d solution %d has no NaN", i, j);
-        continue;
-      }
-      const double diff = double((q - sol[j]).cwiseAbs().maxCoeff());
-      const bool wrapped = std::abs(diff - 2 * 3.141592653589793) < tol;  // +-pi either side
-      CHECK(diff <= tol || wrapped, "pose %d solution %d: stack and scalar differ by %g", i, j,
-            diff);
-      CHECK(ls[8 * i + j] == sol.is_ls[j], "pose %d solution %d: flags differ", i, j);
+  solver.solve(n, R.data(), p.data(), Q.data(), ls.get());
+  for (int b = 0; b < 8; ++b) {
+    solver.solve(n, R.data(), p.data(), Qb.data(), lsb.get(), b);
+    int differ = 0;
+    for (int i = 0; i < n; ++i) {
+      differ += lsb[i] != ls[8 * i + b];
+      for (int k = 0; k < 6; ++k) differ += !same(Qb[6 * i + k], Q[48 * i + 6 * b + k]);
     }
+    CHECK(differ == 0, "branch %d alone: %d values differ from the stack's solution", b, differ);
+  }
+  for (int j = 0; j < 8; ++j) {
+    CHECK(std::isnan(Q[48 * 5 + 6 * j]) && ls[8 * 5 + j], "NaN pose: solution %d", j);
+    CHECK(ls[8 * 9 + j] && Eigen::Map<const Vec6<T>>(&Q[48 * 9 + 6 * j]).allFinite(),
+          "a pose 1e30 away: solution %d must be finite and flagged least-squares", j);
   }
 }
 
@@ -238,7 +255,8 @@ template <typename T> void test_calibrated(double pose_tol, double joint_tol, do
   Kinematics<T> exact;
   exact.H = exact_d.H.cast<T>(), exact.P = exact_d.P.cast<T>();
   exact.R_6T = exact_d.R_6T.cast<T>();
-  const CalibratedURSolver<T> solver(exact);
+  const NearFamilySolver<URFamily, T> solver(exact);
+  const double size = double(arm_size(exact));
   const int n = 1000;
   int found = 0;
   for (int c = 0; c < n; ++c) {
@@ -249,7 +267,8 @@ template <typename T> void test_calibrated(double pose_tol, double joint_tol, do
     for (int i = 0; i < 8; ++i) {
       if (sol.is_ls[i]) continue;
       const double miss = double((fwdkin(exact, sol.sol[i].q).p - X.p).norm());
-      CHECK(miss <= pose_tol && sol.sol[i].converged, "case %d branch %d: %g m", c, i, miss);
+      CHECK(miss <= pose_tol * size && sol.sol[i].converged, "case %d branch %d: %g m", c, i,
+            miss);
       double e = 0;
       for (int j = 0; j < 6; ++j)
         e = std::max(e, double(std::abs(wrap_to_pi(sol.sol[i].q[j] - q[j]))));
@@ -269,9 +288,9 @@ template <typename T> void test_calibrated(double pose_tol, double joint_tol, do
               sizeof(T) == 8 ? "double" : "float", found, n);
 }
 
-// The lanes arithmetic (refine_lanes.hpp) against the scalar one it mirrors: frames, the
-// Levenberg-Marquardt result, and CalibratedURSolver::solve (lanes) against solve_branch
-// (scalar) for every branch.
+// The lanes arithmetic on SIMD lanes against the same code on one scalar lane: frames and the
+// Levenberg-Marquardt result bit for bit, and NearFamilySolver::solve (the branches side by
+// side) against solve_branch (one scalar lane) for every branch.
 void test_lanes_match_scalar() {
   using P = lanes::Pack<double>;
   constexpr int W = P::size;
@@ -313,13 +332,12 @@ void test_lanes_match_scalar() {
       for (int j = 0; j < 6; ++j) start[j] = buf[j][l];
       const auto r = refine(exact, X.R, X.p, start);
       CHECK(r.converged == (conv[l] != 0), "case %d lane %d: converged differs", c, l);
-      for (int j = 0; j < 6; ++j)
-        q_gap = std::max(q_gap, std::abs(wrap_to_pi(out[j][l] - r.q[j])));
+      for (int j = 0; j < 6; ++j) q_gap = std::max(q_gap, std::abs(wrap_to_pi(out[j][l]) - r.q[j]));
     }
   }
-  CHECK(frame_gap <= 1e-15 && q_gap <= 1e-9, "lanes differ: frames %g m, refine %g rad",
-        frame_gap, q_gap);
-  const CalibratedURSolver<double> solver(exact);
+  CHECK(frame_gap == 0 && q_gap == 0, "lanes differ: frames %g m, refine %g rad", frame_gap,
+        q_gap);
+  const NearFamilySolver<URFamily, double> solver(exact);
   int compared = 0;
   for (int c = 0; c < 300; ++c) {
     const Pose<double> X = fwdkin(exact, random_q<double>(rng));
@@ -342,7 +360,7 @@ void test_lanes_match_scalar() {
 void test_branch_sides() {
   for (const auto& model : robots::ur_models) {
     const Kinematics<double> kin = robots::ur_kin<double>(model);
-    const CalibratedURSolver<double> solver(kin, kin);
+    const NearFamilySolver<URFamily, double> solver(kin, kin);
     std::mt19937 rng(23);
     int wrong = 0;
     for (int c = 0; c < 2000; ++c) {
@@ -350,10 +368,10 @@ void test_branch_sides() {
       const auto Q = ur_ik(kin, X.R, X.p);
       for (int b = 0; b < 8; ++b) {
         if (Q.is_ls[b]) continue;
-        const SingularMeasures<double> m = singular_measures(kin, Q[b]), side = solver.side(b);
+        const auto m = URFamily::measures(kin, lanes::one_lane(Q[b]));
+        const auto& side = solver.side(b);
         const auto differs = [](double x, double y) { return std::abs(x) > 1e-9 && (x > 0) != (y > 0); };
-        wrong += differs(m.wrist, side.wrist) || differs(m.elbow, side.elbow) ||
-                 differs(m.shoulder, side.shoulder);
+        for (int k = 0; k < 3; ++k) wrong += differs(m[k].v, side[k]);
       }
     }
     CHECK(wrong == 0, "%s: %d solutions on the other side of their branch", model.name.data(),
@@ -469,14 +487,14 @@ template <typename T> void test_nan() {
   for (int i = 0; i < 8; ++i) CHECK(Q[i].hasNaN(), "solution %d has no NaN", i);
 }
 
-// The presets are UR's DH chains: dh_to_kin + to_ur_form gives the same FK.
+// The presets are UR's DH chains: dh_to_kin + URFamily::form gives the same FK.
 template <typename T> void test_presets_match_dh(double tol) {
   const T h = pi<T>() / 2;
   const Vec6<T> alpha = (Vec6<T>() << h, 0, 0, h, -h, 0).finished();
   for (const auto& m : robots::ur_models) {
     const Vec6<T> a = (Vec6<T>() << 0, T(m.a2), T(m.a3), 0, 0, 0).finished();
     const Vec6<T> d = (Vec6<T>() << T(m.d1), 0, 0, T(m.d4), T(m.d5), T(m.d6)).finished();
-    const Kinematics<T> dh = to_ur_form(dh_to_kin(alpha, a, d, Vec6<T>(Vec6<T>::Zero())));
+    const Kinematics<T> dh = URFamily::form(dh_to_kin(alpha, a, d, Vec6<T>(Vec6<T>::Zero()))).kin;
     const Kinematics<T> preset = robots::ur_kin<T>(m);
     std::mt19937 rng(5);
     for (int c = 0; c < 100; ++c) {
@@ -495,8 +513,8 @@ int main() {
   test_zero_pose<float>(5e-3, 1e-5);
   test_nan<double>();
   test_nan<float>();
-  test_stack<double>(1e-9);
-  test_stack<float>(2e-2);
+  test_stack<double>();
+  test_stack<float>();
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
   test_calibrated<float>(8e-6, 1e-3, 0.98);

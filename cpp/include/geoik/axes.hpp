@@ -1,4 +1,4 @@
-/// Relations between joint axes at q = 0: parallel pairs, intersecting pairs, common points.
+/// Relations between joint axes at q = 0 (any number of joints): parallel pairs, intersecting pairs, common points.
 #pragma once
 
 #include "geoik/kinematics.hpp"
@@ -6,7 +6,7 @@
 namespace geoik {
 
 /// Origin of joint i (0-based) in the base frame at q = 0: p_01 + p_12 + ... + p_{i-1,i}.
-template <typename T> Vec3<T> joint_origin(const Kinematics<T>& kin, int i) {
+template <typename T, int N> Vec3<T> joint_origin(const Kinematics<T, N>& kin, int i) {
   return kin.P.leftCols(i + 1).rowwise().sum();
 }
 
@@ -26,12 +26,12 @@ CommonPoint<T> common_point(const Vec3<T>& h_a, const Vec3<T>& h_b, const Vec3<T
 }
 
 /// sin of the angle between axes i and j (0-based); 0 for parallel or antiparallel axes.
-template <typename T> T axis_angle_sin(const Kinematics<T>& kin, int i, int j) {
+template <typename T, int N> T axis_angle_sin(const Kinematics<T, N>& kin, int i, int j) {
   return kin.H.col(i).cross(kin.H.col(j)).norm();
 }
 
 /// Distance between the lines of axes i and j (0-based) at q = 0 (metres).
-template <typename T> T axis_distance(const Kinematics<T>& kin, int i, int j) {
+template <typename T, int N> T axis_distance(const Kinematics<T, N>& kin, int i, int j) {
   const Vec3<T> h_i = kin.H.col(i), h_j = kin.H.col(j);
   const Vec3<T> o_ij = joint_origin(kin, j) - joint_origin(kin, i);
   const Vec3<T> n = h_i.cross(h_j);
@@ -41,13 +41,13 @@ template <typename T> T axis_distance(const Kinematics<T>& kin, int i, int j) {
 }
 
 /// Axes i and j parallel (or antiparallel) within tol_angle (rad).
-template <typename T> bool axes_parallel(const Kinematics<T>& kin, int i, int j, T tol_angle) {
+template <typename T, int N> bool axes_parallel(const Kinematics<T, N>& kin, int i, int j, T tol_angle) {
   return axis_angle_sin(kin, i, j) <= tol_angle;
 }
 
 /// Axes i and j meet in one point: not parallel, and within tol_length (metres) of each other.
-template <typename T>
-bool axes_intersect(const Kinematics<T>& kin, int i, int j, T tol_angle, T tol_length) {
+template <typename T, int N>
+bool axes_intersect(const Kinematics<T, N>& kin, int i, int j, T tol_angle, T tol_length) {
   return !axes_parallel(kin, i, j, tol_angle) && axis_distance(kin, i, j) <= tol_length;
 }
 

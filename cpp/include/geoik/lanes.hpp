@@ -10,9 +10,11 @@
 namespace geoik {
 namespace lanes {
 
-template <typename T> struct Pack {
-  using Packet = typename Eigen::internal::packet_traits<T>::type;
-  static constexpr int size = Eigen::internal::packet_traits<T>::size;
+template <typename T, typename P = typename Eigen::internal::packet_traits<T>::type>
+struct Pack {
+  using Scalar = T;
+  using Packet = P;
+  static constexpr int size = Eigen::internal::unpacket_traits<P>::size;
   Packet v;
 
   static Pack all(T x) { return {Eigen::internal::pset1<Packet>(x)}; }
@@ -21,14 +23,14 @@ template <typename T> struct Pack {
 };
 
 #define GEOIK_LANES_BINARY(op, fn)                                 \
-  template <typename T> Pack<T> operator op(Pack<T> a, Pack<T> b) { \
+  template <typename T, typename P> Pack<T, P> operator op(Pack<T, P> a, Pack<T, P> b) { \
     return {Eigen::internal::fn(a.v, b.v)};                        \
   }                                                                \
-  template <typename T> Pack<T> operator op(Pack<T> a, T b) {       \
-    return {Eigen::internal::fn(a.v, Pack<T>::all(b).v)};          \
+  template <typename T, typename P> Pack<T, P> operator op(Pack<T, P> a, T b) {       \
+    return {Eigen::internal::fn(a.v, Pack<T, P>::all(b).v)};          \
   }                                                                \
-  template <typename T> Pack<T> operator op(T a, Pack<T> b) {       \
-    return {Eigen::internal::fn(Pack<T>::all(a).v, b.v)};          \
+  template <typename T, typename P> Pack<T, P> operator op(T a, Pack<T, P> b) {       \
+    return {Eigen::internal::fn(Pack<T, P>::all(a).v, b.v)};     \
   }
 GEOIK_LANES_BINARY(+, padd)
 GEOIK_LANES_BINARY(-, psub)
@@ -36,96 +38,115 @@ GEOIK_LANES_BINARY(*, pmul)
 GEOIK_LANES_BINARY(/, pdiv)
 #undef GEOIK_LANES_BINARY
 
-template <typename T> Pack<T> operator-(Pack<T> a) { return {Eigen::internal::pnegate(a.v)}; }
-template <typename T> Pack<T> sqrt(Pack<T> a) { return {Eigen::internal::psqrt(a.v)}; }
-template <typename T> Pack<T> abs(Pack<T> a) { return {Eigen::internal::pabs(a.v)}; }
-template <typename T> Pack<T> min(Pack<T> a, Pack<T> b) { return {Eigen::internal::pmin(a.v, b.v)}; }
-template <typename T> Pack<T> max(Pack<T> a, Pack<T> b) { return {Eigen::internal::pmax(a.v, b.v)}; }
+template <typename T, typename P> Pack<T, P> operator-(Pack<T, P> a) { return {Eigen::internal::pnegate(a.v)}; }
+namespace detail {
+/// Correctly rounded square roots. Eigen's psqrt takes an approximate reciprocal square root
+/// and a Newton step for AVX-512 doubles and for SSE/AVX floats (EIGEN_FAST_MATH), which can
+/// be an ulp off: a pose in a stack would then differ from the same pose alone.
+template <typename P> P exact_sqrt(const P& x) { return Eigen::internal::psqrt(x); }
+#ifdef __SSE2__
+inline __m128d exact_sqrt(const __m128d& x) { return _mm_sqrt_pd(x); }
+inline __m128 exact_sqrt(const __m128& x) { return _mm_sqrt_ps(x); }
+#endif
+#ifdef __AVX__
+inline __m256d exact_sqrt(const __m256d& x) { return _mm256_sqrt_pd(x); }
+inline __m256 exact_sqrt(const __m256& x) { return _mm256_sqrt_ps(x); }
+#endif
+#ifdef __AVX512F__
+inline __m512d exact_sqrt(const __m512d& x) { return _mm512_sqrt_pd(x); }
+inline __m512 exact_sqrt(const __m512& x) { return _mm512_sqrt_ps(x); }
+#endif
+}  // namespace detail
+
+template <typename T, typename P> Pack<T, P> sqrt(Pack<T, P> a) { return {detail::exact_sqrt(a.v)}; }
+template <typename T, typename P> Pack<T, P> abs(Pack<T, P> a) { return {Eigen::internal::pabs(a.v)}; }
+template <typename T, typename P> Pack<T, P> min(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmin(a.v, b.v)}; }
+template <typename T, typename P> Pack<T, P> max(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmax(a.v, b.v)}; }
 
 /// Masks: all bits set in a lane where the comparison holds.
-template <typename T> Pack<T> less(Pack<T> a, Pack<T> b) {
+template <typename T, typename P> Pack<T, P> less(Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pcmp_lt(a.v, b.v)};
 }
-template <typename T> Pack<T> less_equal(Pack<T> a, Pack<T> b) {
+template <typename T, typename P> Pack<T, P> less_equal(Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pcmp_le(a.v, b.v)};
 }
-template <typename T> Pack<T> operator&(Pack<T> a, Pack<T> b) {
+template <typename T, typename P> Pack<T, P> operator&(Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pand(a.v, b.v)};
 }
-template <typename T> Pack<T> operator|(Pack<T> a, Pack<T> b) {
+template <typename T, typename P> Pack<T, P> operator|(Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::por(a.v, b.v)};
 }
 /// mask ? a : b, lane by lane.
-template <typename T> Pack<T> select(Pack<T> mask, Pack<T> a, Pack<T> b) {
+template <typename T, typename P> Pack<T, P> select(Pack<T, P> mask, Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pselect(mask.v, a.v, b.v)};
 }
-template <typename T> bool any(Pack<T> mask) { return Eigen::internal::predux_any(mask.v); }
+template <typename T, typename P> bool any(Pack<T, P> mask) { return Eigen::internal::predux_any(mask.v); }
 
 /// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
 /// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
-template <typename T> Pack<T> wrap_to_pi(Pack<T> x) {
+template <typename T, typename P> Pack<T, P> wrap_to_pi(Pack<T, P> x) {
   const T magic = T(1.5) * T(1ull << (std::numeric_limits<T>::digits - 1));
   const T two_pi = T(2) * pi<T>();
-  const Pack<T> k = (x / two_pi + magic) - magic;
+  const Pack<T, P> k = (x / two_pi + magic) - magic;
   return x - two_pi * k;
 }
 
 /// A 3-vector with one pose per lane.
-template <typename T> struct V3 {
-  Pack<T> x, y, z;
+template <typename T, typename P = typename Pack<T>::Packet> struct V3 {
+  Pack<T, P> x, y, z;
   static V3 all(const Vec3<T>& a) {
-    return {Pack<T>::all(a.x()), Pack<T>::all(a.y()), Pack<T>::all(a.z())};
+    return {Pack<T, P>::all(a.x()), Pack<T, P>::all(a.y()), Pack<T, P>::all(a.z())};
   }
 };
-template <typename T> V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+template <typename T, typename P> V3<T, P> operator+(const V3<T, P>& a, const V3<T, P>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-template <typename T> V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+template <typename T, typename P> V3<T, P> operator-(const V3<T, P>& a, const V3<T, P>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-template <typename T> V3<T> operator*(Pack<T> s, const V3<T>& a) {
+template <typename T, typename P> V3<T, P> operator*(Pack<T, P> s, const V3<T, P>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
-template <typename T> Pack<T> dot(const V3<T>& a, const V3<T>& b) {
+template <typename T, typename P> Pack<T, P> dot(const V3<T, P>& a, const V3<T, P>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 /// Dot and cross with a vector that is the same in every lane (a robot constant).
-template <typename T> Pack<T> dot(const Vec3<T>& a, const V3<T>& b) {
+template <typename T, typename P> Pack<T, P> dot(const Vec3<T>& a, const V3<T, P>& b) {
   return a.x() * b.x + a.y() * b.y + a.z() * b.z;
 }
-template <typename T> V3<T> cross(const Vec3<T>& a, const V3<T>& b) {
+template <typename T, typename P> V3<T, P> cross(const Vec3<T>& a, const V3<T, P>& b) {
   return {a.y() * b.z - a.z() * b.y, a.z() * b.x - a.x() * b.z, a.x() * b.y - a.y() * b.x};
 }
-template <typename T> V3<T> cross(const V3<T>& a, const V3<T>& b) {
+template <typename T, typename P> V3<T, P> cross(const V3<T, P>& a, const V3<T, P>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-template <typename T> Pack<T> squared_norm(const V3<T>& a) { return dot(a, a); }
+template <typename T, typename P> Pack<T, P> squared_norm(const V3<T, P>& a) { return dot(a, a); }
 
 /// (cos, sin) of one angle per lane.
-template <typename T> struct CS {
-  Pack<T> c, s;
+template <typename T, typename P = typename Pack<T>::Packet> struct CS {
+  Pack<T, P> c, s;
   CS inverse() const { return {c, -s}; }
 };
 
 /// The unit pair in the direction (x, y), or (1, 0) where x = y = 0 (atan2(0, 0) = 0).
-template <typename T> CS<T> unit_pair(Pack<T> x, Pack<T> y) {
-  const Pack<T> n2 = x * x + y * y;
-  const Pack<T> zero = Pack<T>::all(T(0));
-  const Pack<T> ok = less(zero, n2);
-  const Pack<T> inv = T(1) / sqrt(select(ok, n2, Pack<T>::all(T(1))));
-  return {select(ok, x * inv, Pack<T>::all(T(1))), select(ok, y * inv, zero)};
+template <typename T, typename P> CS<T, P> unit_pair(Pack<T, P> x, Pack<T, P> y) {
+  const Pack<T, P> n2 = x * x + y * y;
+  const Pack<T, P> zero = Pack<T, P>::all(T(0));
+  const Pack<T, P> ok = less(zero, n2);
+  const Pack<T, P> inv = T(1) / sqrt(select(ok, n2, Pack<T, P>::all(T(1))));
+  return {select(ok, x * inv, Pack<T, P>::all(T(1))), select(ok, y * inv, zero)};
 }
 
 /// R(k, theta) v by Rodrigues' formula, k the same unit vector in every lane.
-template <typename T> V3<T> rotate(const Vec3<T>& k, const CS<T>& a, const V3<T>& v) {
-  const V3<T> kxv = cross(k, v);
-  const Pack<T> w = (T(1) - a.c) * dot(k, v);
+template <typename T, typename P> V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const V3<T, P>& v) {
+  const V3<T, P> kxv = cross(k, v);
+  const Pack<T, P> w = (T(1) - a.c) * dot(k, v);
   return {a.c * v.x + a.s * kxv.x + w * k.x(), a.c * v.y + a.s * kxv.y + w * k.y(),
           a.c * v.z + a.s * kxv.z + w * k.z()};
 }
 /// The same with a constant vector v.
-template <typename T> V3<T> rotate(const Vec3<T>& k, const CS<T>& a, const Vec3<T>& v) {
-  return rotate(k, a, V3<T>::all(v));
+template <typename T, typename P> V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const Vec3<T>& v) {
+  return rotate(k, a, V3<T, P>::all(v));
 }
 
 }  // namespace lanes

@@ -11,7 +11,7 @@ namespace geoik::robots {
 /// The six nonzero classic DH lengths of a UR arm (metres). For every model
 /// alpha = [pi/2, 0, 0, pi/2, -pi/2, 0], theta offsets = 0, a1 = a4 = a5 = a6 = 0,
 /// d2 = d3 = 0. Source: Universal Robots, "DH Parameters for calculations of kinematics and
-/// dynamics" (shared/data/ur_dh_parameters.csv). UR7e and UR12e are the UR5e and UR10e arms.
+/// dynamics" (universal-robots.com, the table per model). UR7e and UR12e are the UR5e and UR10e arms.
 struct URDH {
   std::string_view name;
   double d1, a2, a3, d4, d5, d6;

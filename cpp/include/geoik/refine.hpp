@@ -1,12 +1,14 @@
-/// Damped Newton (Levenberg-Marquardt) refinement of an IK solution on exact kinematics:
-/// for arms that are nearly, not exactly, UR-structured (calibrated robots), the analytic
-/// solution of the nearest UR model is the start.
+/// Damped Newton (Levenberg-Marquardt) refinement of an IK solution on exact kinematics,
+/// written over the lane type: the near-family solver refines its branches side by side,
+/// refine() is the one-lane form. For nearly structured arms (calibrated robots) the
+/// analytic solution of the nearest structured model is the start.
 #pragma once
 
 #include <algorithm>
 #include <limits>
 
 #include "geoik/frames.hpp"
+#include "geoik/lane_math.hpp"
 
 namespace geoik {
 
@@ -21,108 +23,151 @@ template <typename T> struct Refinement {
 /// Default tolerance of a refinement, m and rad: 1e-12, or float's own tol<float>() = 7.6e-6.
 template <typename T> constexpr T refine_tol() { return std::max(T(1e-12), tol<T>()); }
 
-namespace detail {
-/// The pose error [p_0T - p; w] (w the rotation vector of R_0T R^T, both in the base frame)
-/// of the tool pose X.
-template <typename T>
-Vec6<T> pose_error(const Pose<T>& X, const Mat3<T>& R_0T, const Vec3<T>& p_0T) {
-  const Mat3<T> E = R_0T * X.R.transpose();
-  const Vec3<T> w(E(2, 1) - E(1, 2), E(0, 2) - E(2, 0), E(1, 0) - E(0, 1));
-  const T s = T(0.5) * w.norm(), c = T(0.5) * (E.trace() - T(1));
-  // angle / (2 s) with angle = atan2(s, c); near zero, where a refinement spends its last
-  // steps, by the series of asin(s) / (2 s), whose next term (5 s^6 / 224) is below 1e-25.
-  const T small = s * s;
-  const T scale = c > T(0) && small < T(1e-8)
-                      ? T(0.5) + small * (T(1) / T(12) + small * (T(3) / T(80)))
-                      : (s > T(0) ? std::atan2(s, c) / (T(2) * s) : T(0.5));
-  Vec6<T> e;
-  e << p_0T - X.p, scale * w;
-  return e;
+namespace lanes {
+/// The pose error [p_0T - p; w] of the tool pose X per lane: w the rotation vector of
+/// R_0T R^T, angle / (2 s) times its axis term; near zero, where a refinement spends its
+/// last steps, by the series of asin(s) / (2 s), whose next term (5 s^6 / 224) is below 1e-25.
+template <typename T, typename P>
+void pose_error(const PoseLanes<T, P>& X, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                std::array<Pack<T, P>, 6>& e) {
+  using Pk = Pack<T, P>;
+  // E(a, b) = R_0T.row(a) . X.R.row(b)
+  const auto E = [&](int a, int b) { return dot(Vec3<T>(R_0T.row(a).transpose()), X.R.row[b]); };
+  const V3<T, P> w{E(2, 1) - E(1, 2), E(0, 2) - E(2, 0), E(1, 0) - E(0, 1)};
+  const Pk s2 = T(0.25) * squared_norm(w);  // s^2, s = |w| / 2 = sin(angle)
+  const Pk s = sqrt(s2), c = T(0.5) * (E(0, 0) + E(1, 1) + E(2, 2) - T(1));
+  const Pk zero = Pk::all(T(0)), half = Pk::all(T(0.5));
+  const Pk series = half + s2 * (T(1) / T(12) + s2 * (T(3) / T(80)));
+  const Pk positive = less(zero, s);
+  const Pk general = select(positive, atan2(s, c) /
+                                         (T(2) * select(positive, s, Pk::all(T(1)))), half);
+  const Pk scale = select(less(zero, c) & less(s2, Pk::all(T(1e-8))), series, general);
+  e[0] = p_0T.x() - X.p.x, e[1] = p_0T.y() - X.p.y, e[2] = p_0T.z() - X.p.z;
+  e[3] = scale * w.x, e[4] = scale * w.y, e[5] = scale * w.z;
 }
 
-/// Solves A x = b for a symmetric positive definite 6x6 A by Cholesky, written out: Eigen's
-/// LDLT works on dynamic blocks at this size and took a tenth of the refinement's time.
-/// A pivot that is not positive (A singular to rounding) gives NaN, which no step accepts.
-template <typename T> Vec6<T> cholesky_solve(Eigen::Matrix<T, 6, 6> A, Vec6<T> b) {
-  for (int j = 0; j < 6; ++j) {
-    T d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > T(0))) return Vec6<T>::Constant(std::numeric_limits<T>::quiet_NaN());
-    const T l = std::sqrt(d);
-    A(j, j) = l;
-    for (int i = j + 1; i < 6; ++i) {
-      T x = A(i, j);
-      for (int k = 0; k < j; ++k) x -= A(i, k) * A(j, k);
-      A(i, j) = x / l;
-    }
-  }
-  for (int i = 0; i < 6; ++i) {  // L y = b
-    for (int k = 0; k < i; ++k) b[i] -= A(i, k) * b[k];
-    b[i] /= A(i, i);
-  }
-  for (int i = 5; i >= 0; --i) {  // L^T x = y
-    for (int k = i + 1; k < 6; ++k) b[i] -= A(k, i) * b[k];
-    b[i] /= A(i, i);
-  }
-  return b;
+template <typename T, typename P> Pack<T, P> squared_norm6(const std::array<Pack<T, P>, 6>& e) {
+  Pack<T, P> s = e[0] * e[0];
+  for (int i = 1; i < 6; ++i) s = s + e[i] * e[i];
+  return s;
 }
 
-/// The pose error at q and the geometric Jacobian [h_i x (p - o_i); h_i] there.
-template <typename T>
-void pose_error_and_jacobian(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
-                             const Vec6<T>& q, Vec6<T>& e, Eigen::Matrix<T, 6, 6>& J) {
-  const Frames<T> f = frames(kin, q);
-  e = pose_error(f.tool, R_0T, p_0T);
-  for (int i = 0; i < 6; ++i) {
-    J.col(i).template head<3>() = f.h[i].cross(f.tool.p - f.o[i]);
-    J.col(i).template tail<3>() = f.h[i];
-  }
+/// A mask's complement.
+template <typename T, typename P> Pack<T, P> lnot(Pack<T, P> m) {
+  return less(select(m, Pack<T, P>::all(T(1)), Pack<T, P>::all(T(0))), Pack<T, P>::all(T(0.5)));
 }
-}  // namespace detail
+
+template <typename T, typename P = typename Pack<T>::Packet> struct RefinementLanes {
+  Joints<T, P> q;  // not wrapped
+  Pack<T, P> position_error, orientation_error, iterations, converged;  // converged: a mask
+};
 
 /// Refines q towards fwdkin(kin, q) = (R_0T, p_0T) by Levenberg-Marquardt steps
-/// (J^T J + lambda diag(J^T J)) dq = J^T e, lambda shrinking after a step that lowers |e|
-/// and growing (the step retried) after one that does not. Stops when the position error is
-/// within tol_p (m) and the orientation error within tol_R (rad), after max_iterations
-/// evaluations, after four accepted steps in a row that did not halve |e|, or once lambda
-/// passes 1e10 (both: a least-squares minimum, as on an unreachable pose); converged says
-/// whether the tolerances were met. The start should be near: this keeps its branch.
-/// No heap allocation.
+/// (J^T J + lambda diag(J^T J)) dq = J^T e, e = [p_0T - p; w] (w the rotation vector of
+/// R_0T R^T), J the geometric Jacobian [h_i x (p - o_i); h_i]; lambda shrinks after a step
+/// that lowers |e| and grows (the step retried) after one that does not. A lane stops when
+/// its position error is within tol_p (m) and its orientation error within tol_R (rad),
+/// after max_iterations evaluations (its own, as T), after ten accepted steps in a row that
+/// did not halve |e| (a least-squares minimum, as on an unreachable pose), or once lambda
+/// passes 1e10; converged says whether the tolerances were met. Lanes that are done wait
+/// (their values kept by select) until every lane is. The start should be near: this keeps
+/// its branch. 6 joints; no heap allocation.
+template <typename T, typename P>
+RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                          Joints<T, P> q, Pack<T, P> max_iterations, T tol_p, T tol_R) {
+  using Pk = Pack<T, P>;
+  using E6 = std::array<Pk, 6>;
+  using J6 = std::array<std::array<Pk, 6>, 6>;  // J[row][column]
+  const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+  const auto evaluate = [&](const Joints<T, P>& x, E6& e, J6& J) {
+    const FramesLanes<T, P> f = frames(kin, x);
+    pose_error(f.tool, R_0T, p_0T, e);
+    for (int i = 0; i < 6; ++i) {
+      const V3<T, P> v = cross(f.h[i], f.tool.p - f.o[i]);
+      J[0][i] = v.x, J[1][i] = v.y, J[2][i] = v.z;
+      J[3][i] = f.h[i].x, J[4][i] = f.h[i].y, J[5][i] = f.h[i].z;
+    }
+  };
+  const auto done = [&](const E6& e) {
+    const Pk p2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    const Pk r2 = e[3] * e[3] + e[4] * e[4] + e[5] * e[5];
+    return less_equal(p2, Pk::all(tol_p * tol_p)) & less_equal(r2, Pk::all(tol_R * tol_R));
+  };
+  E6 e;
+  J6 J;
+  evaluate(q, e, J);
+  Pk lambda = Pk::all(T(1e-6)), it = zero, slow = zero;
+  Pk active = lnot(done(e)) & less(it, max_iterations);
+  while (any(active)) {
+    it = it + select(active, one, zero);
+    // (J^T J + lambda diag(J^T J) + lambda 1e-12) dq = J^T e, by Cholesky (lower half).
+    Pk A[6][6], g[6];
+    for (int a = 0; a < 6; ++a) {
+      g[a] = J[0][a] * e[0];
+      for (int r = 1; r < 6; ++r) g[a] = g[a] + J[r][a] * e[r];
+      for (int b = 0; b <= a; ++b) {
+        A[a][b] = J[0][a] * J[0][b];
+        for (int r = 1; r < 6; ++r) A[a][b] = A[a][b] + J[r][a] * J[r][b];
+      }
+      A[a][a] = A[a][a] + lambda * A[a][a] + lambda * T(1e-12);
+    }
+    Pk failed = less(one, zero);  // all false
+    for (int j = 0; j < 6; ++j) {
+      Pk d = A[j][j];
+      for (int k = 0; k < j; ++k) d = d - A[j][k] * A[j][k];
+      const Pk ok = less(zero, d);
+      failed = failed | lnot(ok);
+      const Pk l = sqrt(select(ok, d, one));
+      A[j][j] = l;
+      for (int i = j + 1; i < 6; ++i) {
+        Pk x = A[i][j];
+        for (int k = 0; k < j; ++k) x = x - A[i][k] * A[j][k];
+        A[i][j] = x / l;
+      }
+    }
+    for (int i = 0; i < 6; ++i) {
+      for (int k = 0; k < i; ++k) g[i] = g[i] - A[i][k] * g[k];
+      g[i] = g[i] / A[i][i];
+    }
+    for (int i = 5; i >= 0; --i) {
+      for (int k = i + 1; k < 6; ++k) g[i] = g[i] - A[k][i] * g[k];
+      g[i] = g[i] / A[i][i];
+    }
+    Joints<T, P> q_new;
+    for (int i = 0; i < 6; ++i) q_new[i] = q[i] + g[i];
+    E6 e_new;
+    J6 J_new;
+    evaluate(q_new, e_new, J_new);
+    const Pk ratio = squared_norm6(e_new) / squared_norm6(e);
+    const Pk accept = active & lnot(failed) & less(ratio, one);
+    slow = select(accept, select(less(ratio, Pk::all(T(0.5))), zero, slow + one), slow);
+    for (int i = 0; i < 6; ++i) {
+      q[i] = select(accept, q_new[i], q[i]);
+      e[i] = select(accept, e_new[i], e[i]);
+      for (int r = 0; r < 6; ++r) J[r][i] = select(accept, J_new[r][i], J[r][i]);
+    }
+    lambda = select(accept, max(lambda * T(0.1), Pk::all(T(1e-12))),
+                    select(active, lambda * T(10), lambda));
+    active = active & lnot(done(e)) & less(it, max_iterations) & less(slow, Pk::all(T(10))) &
+             less_equal(lambda, Pk::all(T(1e10)));
+  }
+  return {q, sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]),
+          sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]), it, done(e)};
+}
+
+}  // namespace lanes
+
+/// lanes::refine for one start q; the answer wrapped to [-pi, pi].
 template <typename T>
 Refinement<T> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
-                     Vec6<T> q, T tol_p = refine_tol<T>(), T tol_R = refine_tol<T>(),
+                     const Vec6<T>& q, T tol_p = refine_tol<T>(), T tol_R = refine_tol<T>(),
                      int max_iterations = 50) {
-  using Mat6 = Eigen::Matrix<T, 6, 6>;
-  Vec6<T> e;
-  Mat6 J;
-  detail::pose_error_and_jacobian(kin, R_0T, p_0T, q, e, J);
-  T lambda = T(1e-6);  // starts are near: begin almost as Gauss-Newton
-  int it = 0, slow = 0;
-  const auto done = [&](const Vec6<T>& err) {
-    return err.template head<3>().norm() <= tol_p && err.template tail<3>().norm() <= tol_R;
-  };
-  while (!done(e) && it < max_iterations && slow < 10) {
-    ++it;
-    Mat6 A = J.transpose() * J;
-    A.diagonal() += lambda * A.diagonal() + Vec6<T>::Constant(lambda * T(1e-12));
-    const Vec6<T> dq = detail::cholesky_solve<T>(A, J.transpose() * e);
-    const Vec6<T> q_new = q + dq;
-    Vec6<T> e_new;
-    Mat6 J_new;
-    detail::pose_error_and_jacobian(kin, R_0T, p_0T, q_new, e_new, J_new);
-    const T ratio = e_new.squaredNorm() / e.squaredNorm();  // NaN if the solve failed
-    if (ratio < T(1)) {
-      // Near a solution an accepted step at least halves |e|; four in a row that do not
-      // mean a least-squares minimum (an unreachable pose): stop there.
-      slow = ratio < T(0.5) ? 0 : slow + 1;
-      q = q_new, e = e_new, J = J_new;
-      lambda = std::max(lambda * T(0.1), T(1e-12));
-    } else if ((lambda *= T(10)) > T(1e10)) {
-      break;  // no step lowers |e|
-    }
-  }
-  for (int i = 0; i < 6; ++i) q[i] = wrap_to_pi(q[i]);
-  return {q, e.template head<3>().norm(), e.template tail<3>().norm(), it, done(e)};
+  const lanes::RefinementLanes<T, T> r = lanes::refine(
+      kin, R_0T, p_0T, lanes::one_lane(q), lanes::Pack<T, T>{T(max_iterations)}, tol_p, tol_R);
+  Vec6<T> out;
+  for (int j = 0; j < 6; ++j) out[j] = wrap_to_pi(r.q[j].v);
+  return {out, r.position_error.v, r.orientation_error.v, int(r.iterations.v),
+          r.converged.v != T(0)};
 }
 
 }  // namespace geoik

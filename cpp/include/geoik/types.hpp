@@ -12,6 +12,7 @@ template <typename T> using Vec2 = Eigen::Matrix<T, 2, 1>;
 template <typename T> using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T> using Vec6 = Eigen::Matrix<T, 6, 1>;
 template <typename T> using Mat3 = Eigen::Matrix<T, 3, 3>;
+template <typename T, int N> using VecN = Eigen::Matrix<T, N, 1>;
 
 using Vec3d = Vec3<double>;
 using Vec3f = Vec3<float>;

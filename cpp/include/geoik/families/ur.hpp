@@ -1,0 +1,526 @@
+/// The UR family: axes 2, 3, 4 parallel, axes 1-2 and 5-6 intersecting (Universal Robots and
+/// the cobots that copy them). Its structure test, its form, its solver (all 8 solutions by
+/// Subproblems 1, 3 and 4, written once over the lane type: one pose on a scalar lane,
+/// stacks one pose per SIMD lane), its branch names and the measures that tell its branches
+/// apart. The worked example of docs/architecture.md.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "geoik/family.hpp"
+#include "geoik/frames.hpp"
+#include "geoik/kinematics.hpp"
+#include "geoik/lane_io.hpp"
+#include "geoik/lanes.hpp"
+#include "geoik/solution_set.hpp"
+
+namespace geoik {
+
+namespace detail {
+/// A unit vector perpendicular to the unit vector h.
+template <typename T> Vec3<T> perpendicular(const Vec3<T>& h) {
+  int i;
+  h.cwiseAbs().minCoeff(&i);  // the coordinate axis least aligned with h
+  return h.cross(Vec3<T>::Unit(i)).normalized();
+}
+}  // namespace detail
+
+/// Inverse kinematics of a UR-style arm: every q with fwdkin(kin, q) = (R_0T, p_0T).
+/// URSolver holds what does not depend on the pose; ur_ik(kin, R, p) builds one and solves.
+///
+/// Preconditions (UR form, see to_ur_form): h2 = h3 = h4, p_12 = p_56 = 0.
+/// With R_06 = R_0T R_6T^T and p_06 = p_0T - p_01 - R_06 p_6T, projecting onto h2 removes
+/// q2, q3, q4 (h2^T R_12 = h2^T R_23 = h2^T R_34 = h2^T), and each joint follows from one
+/// subproblem (the seed's "Inverse Kinematics"):
+///   q1   SP4   h2^T R_10 p_06 = h2^T (p_23 + p_34 + p_45)
+///   q5   SP4   h2^T R_45 h6 = h2^T R_10 R_06 h6
+///   q14  SP1   R_14 R_45 h6 = R_10 R_06 h6,  q14 = q2 + q3 + q4
+///   q6   SP1   R_56 x = (R_14 R_45)^T R_10 R_06 x, for x perpendicular to h6: taken from the
+///              whole rotation (not only h2 as in the seed), so the orientation stays exact
+///              when q14 is ill-defined at the wrist singularity
+///   q3   SP3   ||p_23 + R_23 p_34|| = ||d||,  d = R_10 p_06 - R_14 p_45
+///   q2   SP1   R_12 (p_23 + R_23 p_34) = d
+///   q4   = q14 - q2 - q3, wrapped.
+/// Output: always 8 solutions, solution 4*b1 + 2*b5 + b3 taking root b1 of q1, b5 of q5 and
+/// b3 of q3 (root order of Subproblem 4). Where a subproblem has only its least-squares
+/// root, both branches carry it, and those solutions have is_ls = true; q1 is least-squares
+/// when the wrist centre is nearer axis 1 than the shoulder offset allows, q3 when the elbow
+/// cannot reach. A least-squares solution is continuous across the boundary. Angles in
+/// [-pi, pi].
+/// Wrist singularity (sin q5 = 0 within tolerance): q14 and q6 are free up to their sum.
+///   q14 = 0 if the arm reaches the pose with it; otherwise q14 makes the arm reach with the
+///   elbow mid-range, whenever any q14 lets it reach. q6 completes the orientation exactly.
+/// Shoulder and elbow folds (tangent cases of q1 and q3): within tolerance the double root
+///   is returned twice, flagged exact.
+/// Far beyond reach (a wrist centre more than 1e6 arm sizes away): the pose is pulled in
+///   along its direction to that distance, whose answer is the limit's to 1e-6, and flagged.
+/// Arithmetic: every intermediate angle is carried as its (cos, sin) pair (no sin or cos is
+/// called); the 30 returned angles go through the vectorised atan2 (atan2.hpp) at the end.
+/// Every pose, alone or in a stack, runs the same lane code (lane_io.hpp). No heap.
+template <typename T> class URSolver {
+ public:
+  static constexpr int max_solutions = 8, dof = 6;
+  using Scalar = T;
+
+  /// kin in UR form (URFamily::form); sign[j] = -1 where the form flipped axis j+1 (the
+  /// user's joint j+1 is then -q).
+  explicit URSolver(const Kinematics<T>& kin, const std::array<T, 6>& sign = unit_signs())
+      : kin_(kin), sign_(sign) {
+    h1_ = kin.H.col(0), h2_ = kin.H.col(1), h5_ = kin.H.col(4), h6_ = kin.H.col(5);
+    p_23_ = kin.P.col(2), p_34_ = kin.P.col(3), p_45_ = kin.P.col(4);
+    eps_ = tol<T>();
+    // The shoulder and elbow folds (q1's and q3's tangent cases) see the pose through several
+    // rotations, so their residual carries more rounding than a subproblem's own inputs:
+    // with tol<double>() = 1.4e-14, 0.1-0.3% of elbow-stretched poses lost their exact double
+    // root (pose reproduced to 6e-14 m but flagged least-squares); a relative 1e-12 admits
+    // them. float's own tolerance is already coarser than its rounding.
+    fold_ = std::max(eps_, T(1e-12));
+    // q1: h2^T R(-h1, q1) p_06 = h2^T (p_23 + p_34 + p_45), in SP4 form a.(sin, cos) = b,
+    // a_s = (h1 x h2).p_06, a_c = (h2 - (h1.h2) h1).p_06, b = b1 - (h1.h2)(h1.p_06).
+    g1_s_ = h1_.cross(h2_);
+    h12_ = h1_.dot(h2_);
+    g1_c_ = h2_ - h12_ * h1_;
+    b1_ = h2_.dot(p_23_ + p_34_ + p_45_);
+    // q5: h2^T R(h5, q5) h6 = h2.v, SP4 with a_s = h2.(h5 x h6), a_c = -h2.(h5 x (h5 x h6)),
+    // in its spherical form: w = R(h5, q5) h6 runs on a cone about h5 (half-angle beta) and
+    // h2 is gamma from h5, so the angle phi between h2 and w obeys the haversine law
+    //   hav(phi) = hav(gamma - beta) + sin(gamma) sin(beta) hav(delta),
+    // delta the turn from q5_A = atan2(a_s, a_c), where w is nearest h2: the roots are
+    // q5_A +- delta. hav(phi) comes from ||h2 x v|| and h2.v without cancellation, so q5 keeps
+    // its digits next to the wrist singularity (the plain SP4 form |A|^2 - b^2 loses half of
+    // them there, and a wrist 2e-10 rad from perpendicular then missed its pose by 3e-8 rad).
+    const Vec3<T> h5xh6 = h5_.cross(h6_);
+    const T a5_s = h2_.dot(h5xh6), a5_c = -h2_.dot(h5_.cross(h5xh6));
+    const T norm_A = std::max(std::sqrt(a5_s * a5_s + a5_c * a5_c), std::numeric_limits<T>::min());
+    c5_A_ = a5_c / norm_A, s5_A_ = a5_s / norm_A;
+    const T gamma = std::atan2(h2_.cross(h5_).norm(), h2_.dot(h5_));
+    const T beta = std::atan2(h5_.cross(h6_).norm(), h5_.dot(h6_));
+    hav5_min_ = std::sin(T(0.5) * (gamma - beta)) * std::sin(T(0.5) * (gamma - beta));
+    cos5_max_ = std::cos(T(0.5) * (gamma + beta)) * std::cos(T(0.5) * (gamma + beta));
+    hav5_scale_ = T(1) / norm_A;  // 1 / (sin(gamma) sin(beta)) = 1 / |A|
+    hav5_tol_ = T(0.5) * eps_ * hav5_scale_;
+    x6_ = detail::perpendicular(h6_);
+    y6_ = h6_.cross(x6_);
+    // q3 by Subproblem 3, ||R_23 p_34 + p_23|| = ||d||: SP4 with h = p_23, p = -p_34, k = h2,
+    // whose coefficients do not depend on the pose; b = (l2_23 + l2_34 - ||d||^2) / 2 - b3.
+    const Vec3<T> kxp = h2_.cross(-p_34_);
+    a3_s_ = p_23_.dot(kxp);
+    a3_c_ = -p_23_.dot(h2_.cross(kxp));
+    b3_ = p_23_.dot(h2_) * h2_.dot(-p_34_);
+    half_l2_ = T(0.5) * (p_23_.squaredNorm() + p_34_.squaredNorm());
+    t3_ = fold_ * std::sqrt(p_23_.squaredNorm() * p_34_.squaredNorm());
+    // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
+    r_mid2_ = p_23_.squaredNorm() + p_34_.squaredNorm() + T(2) * h2_.dot(p_23_) * h2_.dot(p_34_);
+    h2xp45_ = h2_.cross(p_45_);
+    T size = T(0);
+    for (int i = 1; i < 7; ++i) size += kin.P.col(i).norm();
+    far_ = T(1e6) * std::max(size, std::numeric_limits<T>::min());
+  }
+
+  const Kinematics<T>& kin() const { return kin_; }
+  const std::array<T, 6>& sign() const { return sign_; }
+
+  /// All 8 solutions of one pose, in the order 4*b1 + 2*b5 + b3.
+  SolutionSet<Vec6<T>, 8> solve(const Mat3<T>& R_0T, const Vec3<T>& p_0T) const {
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
+    std::array<T, 48> Q;
+    std::array<bool, 8> is_ls;
+    lanes::solve_pose(*this, R.data(), p_0T.data(), -1, Q.data(), is_ls.data());
+    SolutionSet<Vec6<T>, 8> out;
+    for (int b = 0; b < 8; ++b) out.push_back(Eigen::Map<const Vec6<T>>(Q.data() + 6 * b), is_ls[b]);
+    return out;
+  }
+
+  /// Solution 4*b1 + 2*b5 + b3 alone (branch in [0, 8)), as solve()[branch] gives it, with
+  /// its least-squares flag: only that branch's subproblems are solved.
+  std::pair<Vec6<T>, bool> solve_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                                        int branch) const {
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
+    Vec6<T> q;
+    bool is_ls;
+    lanes::solve_pose(*this, R.data(), p_0T.data(), branch, q.data(), &is_ls);
+    return {q, is_ls};
+  }
+
+  /// n poses, R (n, 3, 3) row-major and p (n, 3): Q (n, 8, 6) and is_ls (n, 8), or for a
+  /// branch in [0, 8) that solution alone, Q (n, 6) and is_ls (n,).
+  void solve(std::ptrdiff_t n, const T* R, const T* p, T* Q, bool* is_ls, int branch = -1) const {
+    lanes::solve_poses(*this, n, R, p, branch, Q, is_ls);
+  }
+
+  /// Every solution of one pose per lane (lane_io.hpp calls this).
+  template <typename P>
+  void solve_lanes(const lanes::PoseIn<T, P>& X, lanes::SolutionsOut<T, P, 8, 6>& out) const {
+    using Pk = lanes::Pack<T, P>;
+    std::array<Pk, 30> y, x, a;
+    chain<false>(X, static_cast<const Pk*>(nullptr), [&](int i, Pk yi, Pk xi) { y[i] = yi, x[i] = xi; },
+                 [&](int i, Pk ls) { out.ls[i] = ls; });
+    lanes::atan2_lanes(y, x, a);
+    for (int i = 0; i < 8; ++i) {
+      const int b1 = i >> 2, i15 = i >> 1;
+      assemble(a[b1], a[2 + i15], a[6 + i15], a[10 + i15], a[14 + i], a[22 + i], out.q[i]);
+    }
+  }
+
+  /// One solution per lane: lane l's branch is the value branch[l] in [0, 8) (lane_io.hpp,
+  /// and the near-family solver, which carries the 8 branches of one pose side by side).
+  template <typename P>
+  void solve_branch_lanes(const lanes::PoseIn<T, P>& X, lanes::Pack<T, P> branch,
+                          lanes::SolutionsOut<T, P, 1, 6>& out) const {
+    using Pk = lanes::Pack<T, P>;
+    // Bits of the branch: b1 = branch >= 4, b5 = (branch mod 4) >= 2, b3 = branch odd.
+    const Pk one = Pk::all(T(1)), zero = Pk::all(T(0));
+    const Pk b1 = lanes::less(Pk::all(T(3.5)), branch);
+    const Pk r5 = branch - T(4) * lanes::select(b1, one, zero);
+    const Pk b5 = lanes::less(Pk::all(T(1.5)), r5);
+    const Pk b3 = lanes::less(Pk::all(T(0.5)), r5 - T(2) * lanes::select(b5, one, zero));
+    const Pk bits[3] = {b3, b5, b1};
+    // The angles of branch 0's slots: q1 0, q5 2, q14 6, q6 10, q3 14, q2 22.
+    std::array<Pk, 6> y, x, a;
+    const auto slot = [](int i) {
+      return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 14) + int(i >= 22);
+    };
+    chain<true>(X, bits, [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
+                [&](int, Pk ls) { out.ls[0] = ls; });
+    lanes::atan2_lanes(y, x, a);
+    assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
+  }
+
+ private:
+  static std::array<T, 6> unit_signs() { return {1, 1, 1, 1, 1, 1}; }
+
+  template <typename P>
+  void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q5, lanes::Pack<T, P> q14,
+                lanes::Pack<T, P> q6, lanes::Pack<T, P> q3, lanes::Pack<T, P> q2,
+                lanes::Pack<T, P> (&q)[6]) const {
+    q[0] = q1, q[1] = q2, q[2] = q3, q[3] = lanes::wrap_to_pi(q14 - q2 - q3), q[4] = q5,
+    q[5] = q6;
+    for (int j = 0; j < 6; ++j)
+      if (sign_[j] < T(0)) q[j] = -q[j];
+  }
+
+  /// Subproblem 4, a_s sin + a_c cos = b with residual tolerance t, per lane (detail::sp4_case
+  /// and sp4_pairs_xi): a least-squares lane has xi = 0, where both roots are its one root,
+  /// flagged in ls.
+  template <typename P> struct Roots {
+    lanes::CS<T, P> r[2];
+    lanes::Pack<T, P> ls;
+  };
+  template <typename P>
+  static Roots<P> sp4(lanes::Pack<T, P> a_s, lanes::Pack<T, P> a_c, lanes::Pack<T, P> b,
+                      lanes::Pack<T, P> t) {
+    using Pk = lanes::Pack<T, P>;
+    const Pk zero = Pk::all(T(0));
+    const Pk norm_A2 = a_s * a_s + a_c * a_c;
+    const Pk excess = lanes::abs(b) - t;
+    const Pk ls = lanes::less(zero, excess) & lanes::less(norm_A2, excess * excess);
+    // A least-squares lane has b^2 > |A|^2, so its xi is 0 too: its one root, twice.
+    const Pk xi = lanes::sqrt(lanes::max(norm_A2 - b * b, zero));
+    return roots_xi(a_s, a_c, b, xi, ls);
+  }
+  /// (sin, cos) = b (a_s, a_c) +- xi (a_c, -a_s), both of norm sqrt((b^2 + xi^2) |A|^2).
+  template <typename P>
+  static Roots<P> roots_xi(lanes::Pack<T, P> a_s, lanes::Pack<T, P> a_c, lanes::Pack<T, P> b,
+                           lanes::Pack<T, P> xi, lanes::Pack<T, P> ls) {
+    using Pk = lanes::Pack<T, P>;
+    const Pk n2 = (b * b + xi * xi) * (a_s * a_s + a_c * a_c);
+    const Pk ok = lanes::less(Pk::all(T(0)), n2);
+    const Pk inv = T(1) / lanes::sqrt(lanes::select(ok, n2, Pk::all(T(1))));
+    const auto unit = [&](Pk c, Pk s) {  // (1, 0) for a zero direction, as atan2(0, 0) = 0
+      return lanes::CS<T, P>{lanes::select(ok, c * inv, Pk::all(T(1))),
+                             lanes::select(ok, s * inv, Pk::all(T(0)))};
+    };
+    return {{unit(b * a_c - xi * a_s, b * a_s + xi * a_c),
+             unit(b * a_c + xi * a_s, b * a_s - xi * a_c)},
+            ls};
+  }
+
+  /// q5 = q5_A +- delta, from its half-angle sines and cosines
+  ///   sin^2(delta / 2) = (hav(phi) - hav(gamma - beta)) / |A|,
+  ///   cos^2(delta / 2) = (cos^2(phi / 2) - cos^2((gamma + beta) / 2)) / |A|,
+  /// each written without cancellation: hav(phi) = sin^2 phi / (2 (1 + cos phi)) where
+  /// cos phi >= 0, cos^2(phi / 2) = sin^2 phi / (2 (1 - cos phi)) where cos phi < 0. So q5 keeps
+  /// its digits at both wrist singularities (delta near 0 and near pi). Either square below
+  /// zero by more than the tolerance: least-squares, w as near v as the cone allows.
+  template <typename P> Roots<P> solve_q5(lanes::Pack<T, P> cos_phi, lanes::Pack<T, P> sin2_phi) const {
+    using Pk = lanes::Pack<T, P>;
+    const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+    const Pk near = lanes::less_equal(zero, cos_phi);  // nearer h2 than -h2
+    const Pk side = T(2) * (one + lanes::abs(cos_phi));
+    const Pk hav_phi = lanes::select(near, sin2_phi / side, T(0.5) * (one - cos_phi));
+    const Pk cos2_phi = lanes::select(near, T(0.5) * (one + cos_phi), sin2_phi / side);
+    const Pk u = (hav_phi - hav5_min_) * hav5_scale_;   // sin^2(delta / 2)
+    const Pk w = (cos2_phi - cos5_max_) * hav5_scale_;  // cos^2(delta / 2)
+    const Pk tol = Pk::all(-hav5_tol_);
+    const Pk ls = lanes::less(u, tol) | lanes::less(w, tol);
+    const Pk su = lanes::max(u, zero), sw = lanes::max(w, zero);
+    const Pk n = su + sw;  // 1 to rounding; dividing by it keeps (c, s) a unit pair
+    const Pk inv = T(1) / lanes::select(lanes::less(zero, n), n, one);
+    const Pk c = (sw - su) * inv, s = T(2) * lanes::sqrt(su * sw) * inv;
+    return {{{c5_A_ * c - s5_A_ * s, s5_A_ * c + c5_A_ * s},
+             {c5_A_ * c + s5_A_ * s, s5_A_ * c - c5_A_ * s}},
+            ls};
+  }
+
+  template <typename P> Roots<P> solve_q3(const lanes::V3<T, P>& d) const {
+    using Pk = lanes::Pack<T, P>;
+    return sp4(Pk::all(a3_s_), Pk::all(a3_c_), half_l2_ - T(0.5) * lanes::squared_norm(d) - b3_,
+               Pk::all(t3_));
+  }
+
+  /// The subproblems, every branch (per_lane false: each angle to return goes to
+  /// put(i, y, x) as atan2(y, x), at index q1 [0, 2), q5 [2, 6), q14 [6, 10), q6 [10, 14),
+  /// q3 [14, 22), q2 [22, 30), by branch (b1, b5, b3) within each, and each solution's flag to
+  /// flag(4*b1 + 2*b5 + b3, ls)); or one branch per lane (per_lane: bits = {b3, b5, b1} lane
+  /// masks choose each subproblem's root, at the indices of branch 0).
+  template <bool per_lane, typename P, typename Put, typename Flag>
+  void chain(const lanes::PoseIn<T, P>& X, const lanes::Pack<T, P>* bits, Put put_xy,
+             Flag flag) const {
+    using Pk = lanes::Pack<T, P>;
+    using V3 = lanes::V3<T, P>;
+    using CS = lanes::CS<T, P>;
+    constexpr int roots = per_lane ? 1 : 2;
+    const auto pick = [&](const Roots<P>& r, int bit, int b) {
+      if constexpr (per_lane)
+        return CS{lanes::select(bits[bit], r.r[1].c, r.r[0].c),
+                  lanes::select(bits[bit], r.r[1].s, r.r[0].s)};
+      else
+        return r.r[b];
+    };
+    const auto put = [&](int i, const CS& a) { put_xy(i, a.s, a.c); };
+    const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+
+    // R_06 = R_0T R_6T^T, p_06 = p_0T - p_01 - R_06 p_6T, and R_06 h6, R_06 x6.
+    const Mat3<T>& R_6T = kin_.R_6T;
+    Pk R_06[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        R_06[r][c] = X.R[r][0] * R_6T(c, 0) + X.R[r][1] * R_6T(c, 1) + X.R[r][2] * R_6T(c, 2);
+    const auto times = [&](const Vec3<T>& v) {
+      return V3{R_06[0][0] * v.x() + R_06[0][1] * v.y() + R_06[0][2] * v.z(),
+                R_06[1][0] * v.x() + R_06[1][1] * v.y() + R_06[1][2] * v.z(),
+                R_06[2][0] * v.x() + R_06[2][1] * v.y() + R_06[2][2] * v.z()};
+    };
+    V3 p_06 = X.p - V3::all(Vec3<T>(kin_.P.col(0))) - times(kin_.P.col(6));
+    // A wrist centre beyond far_ is pulled in to far_ along its direction (by its largest
+    // coordinate, so nothing is squared that could overflow) and flagged: far beyond reach
+    // means least-squares.
+    const Pk extent = lanes::max(lanes::max(lanes::abs(p_06.x), lanes::abs(p_06.y)),
+                                 lanes::abs(p_06.z));
+    const Pk far = lanes::less(Pk::all(far_), extent);
+    p_06 = lanes::select(far, far_ / lanes::select(far, extent, one), one) * p_06;
+    const V3 R_06_h6 = times(h6_), R_06_x6 = times(x6_);
+
+    const Pk h1_p = lanes::dot(h1_, p_06);
+    const Roots<P> q1 = sp4(lanes::dot(g1_s_, p_06), lanes::dot(g1_c_, p_06), b1_ - h12_ * h1_p,
+                            fold_ * lanes::sqrt(lanes::squared_norm(p_06)));
+    for (int b1 = 0; b1 < roots; ++b1) {
+      const CS c1 = pick(q1, 2, b1), c1_inv = c1.inverse();
+      put(b1, c1);
+      // R_10 = R(h1, q1)^T applied to the pose: frame 1 sees R_10 R_06 = R_14 R_45 R_56.
+      const V3 p_16 = lanes::rotate(h1_, c1_inv, p_06);    // wrist centre seen from frame 1
+      const V3 v = lanes::rotate(h1_, c1_inv, R_06_h6);    // = R_14 R_45 h6
+      const V3 u = lanes::rotate(h1_, c1_inv, R_06_x6);    // = R_14 R_45 R_56 x6
+      const Pk h2_v = lanes::dot(h2_, v);
+      const Pk h2xv2 = lanes::squared_norm(lanes::cross(h2_, v));  // sin^2 of phi
+      const Roots<P> q5 = solve_q5(h2_v, h2xv2);
+
+      for (int b5 = 0; b5 < roots; ++b5) {
+        const int i15 = 2 * b1 + b5;
+        const CS c5 = pick(q5, 1, b5);
+        put(2 + i15, c5);
+        const V3 w = lanes::rotate(h5_, c5, h6_);
+        // At the wrist singularity (w and v on the axis h2) only q14 + q6 is fixed: q14 = 0
+        // is taken if the arm then reaches joint 4 (so q = 0 is found at the zero pose), else
+        // joint 4 is placed where the arm reaches it with the elbow mid-range, by
+        // Subproblem 3: ||R_14 p_45 - p_16|| = r_mid, the two q5 branches taking its roots.
+        const Pk singular = lanes::less_equal(
+            lanes::min(lanes::squared_norm(lanes::cross(h2_, w)), h2xv2), Pk::all(eps_ * eps_));
+        // q14 by SP1 (w onto v about h2), as a unit pair.
+        const V3 kxw = lanes::cross(h2_, w);
+        CS c14 = lanes::unit_pair(-lanes::dot(lanes::cross(h2_, kxw), v), lanes::dot(kxw, v));
+        if (lanes::any(singular)) {  // rare: only then the wrist-singular rule's extra work
+          const Roots<P> reach = solve_q3(p_16 - V3::all(p_45_));
+          const Pk a_s = lanes::dot(h2xp45_, p_16);
+          const Pk a_c = -lanes::dot(h2_.cross(h2xp45_), p_16);
+          const Pk p16_2 = lanes::squared_norm(p_16);
+          const Pk b = T(0.5) * (p16_2 + p_45_.squaredNorm() - r_mid2_) -
+                       lanes::dot(h2_, p_16) * h2_.dot(p_45_);
+          const CS mid = pick(sp4(a_s, a_c, b, eps_ * lanes::sqrt(p16_2) * p_45_.norm()), 1, b5);
+          const CS alt{lanes::select(reach.ls, mid.c, one), lanes::select(reach.ls, mid.s, zero)};
+          c14 = {lanes::select(singular, alt.c, c14.c), lanes::select(singular, alt.s, c14.s)};
+        }
+        put(6 + i15, c14);
+        // q6: SP1 turning x6 onto R_56 x6 = R_45^T R_14^T u about h6 (x6 is perpendicular
+        // to h6, so the atan2 arguments are its components along h6 x x6 and x6).
+        const V3 R_56_x6 = lanes::rotate(h5_, c5.inverse(), lanes::rotate(h2_, c14.inverse(), u));
+        put_xy(10 + i15, lanes::dot(y6_, R_56_x6), lanes::dot(x6_, R_56_x6));
+        const V3 d = p_16 - lanes::rotate(h2_, c14, p_45_);
+        const Roots<P> q3 = solve_q3(d);
+
+        for (int b3 = 0; b3 < roots; ++b3) {
+          const int i = 4 * b1 + 2 * b5 + b3;
+          const CS c3 = pick(q3, 0, b3);
+          put(14 + i, c3);
+          // q2: SP1 rotating p_23 + R_23 p_34 onto d about h2; atan2 needs no normalising.
+          const V3 p_24 = V3::all(p_23_) + lanes::rotate(h2_, c3, p_34_);
+          const V3 kxp = lanes::cross(h2_, p_24);
+          put_xy(22 + i, lanes::dot(kxp, d), -lanes::dot(lanes::cross(h2_, kxp), d));
+          // A Subproblem 4 set is all exact or a single least-squares root: ls speaks for it.
+          flag(i, q1.ls | q5.ls | q3.ls | far);
+        }
+      }
+    }
+  }
+
+  Kinematics<T> kin_;
+  std::array<T, 6> sign_;
+  Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_, h2xp45_;
+  T eps_, fold_, b1_, h12_, c5_A_, s5_A_, hav5_min_, cos5_max_, hav5_scale_, hav5_tol_, a3_s_, a3_c_, b3_,
+      half_l2_, t3_, r_mid2_, far_;
+};
+
+/// How far q is from each of the three singularities of a UR-style arm, as signed measures
+/// that vanish there and change sign across it. Their signs name the branch: each pair of
+/// branches that one branch bit separates lies on the two sides of one of them.
+template <typename T, typename P = typename lanes::Pack<T>::Packet> struct URMeasures {
+  lanes::Pack<T, P> wrist;     // (h2 x h6).h5: sine of the angle between axes 2 and 6
+  lanes::Pack<T, P> elbow;     // sine of the angle from upper arm to forearm about axis 2
+  lanes::Pack<T, P> shoulder;  // wrist centre's signed distance (m) from the plane of axes 1, 2
+};
+
+/// The measures per lane (geoik.jacobian.singular_measures in Python). Meant for UR-form
+/// kinematics (axis 2 stands for 3 and 4); on a nearly UR arm they are nearly its own.
+template <typename T, typename P>
+URMeasures<T, P> ur_measures(const Kinematics<T>& kin, const lanes::Joints<T, P>& q) {
+  using Pk = lanes::Pack<T, P>;
+  using V3 = lanes::V3<T, P>;
+  const lanes::FramesLanes<T, P> f = lanes::frames(kin, q);
+  const V3& h2 = f.h[1];
+  const auto perp = [&](const V3& x) { return x - lanes::dot(x, h2) * h2; };
+  const V3 upper = perp(f.o[2] - f.o[1]), fore = perp(f.o[3] - f.o[2]);
+  const Pk lengths = lanes::max(lanes::sqrt(lanes::squared_norm(upper)) *
+                                    lanes::sqrt(lanes::squared_norm(fore)),
+                                Pk::all(std::numeric_limits<T>::min()));
+  V3 normal = lanes::cross(f.h[0], h2);
+  normal = (T(1) / lanes::sqrt(lanes::squared_norm(normal))) * normal;
+  return {lanes::dot(lanes::cross(h2, f.h[5]), f.h[4]),
+          lanes::dot(lanes::cross(upper, fore), h2) / lengths,
+          lanes::dot(normal, f.o[4] - f.o[0])};
+}
+
+/// The UR family's description, for the registry (families.hpp) and the near-family path.
+struct URFamily {
+  static constexpr const char* name = "ur";
+  static constexpr const char* title = "UR-style: axes 2, 3, 4 parallel, 1-2 and 5-6 meet";
+  static constexpr int dof = 6, max_solutions = 8;
+  template <typename T> using Solver = URSolver<T>;
+
+  /// The structure test: what a UR-style arm needs, and how far kin is from each.
+  template <typename T> static std::array<Condition, 6> conditions(const Kinematics<T>& kin) {
+    const double size = double(arm_size(kin));
+    const auto parallel = [&](int i, int j) { return double(axis_angle_sin(kin, i, j)); };
+    const auto meet = [&](int i, int j) {  // parallel axes meet in no single point
+      return axis_angle_sin(kin, i, j) <= T(near_gap) ? 1.0
+                                                      : double(axis_distance(kin, i, j)) / size;
+    };
+    const auto apart = [&](int i, int j) {  // two parallel axes on one line: joints redundant
+      return double(axis_distance(kin, i, j)) / size <= 1e-9 ? 1.0 : 0.0;
+    };
+    return {{{"axes 2 and 3 parallel", parallel(1, 2), true},
+             {"axes 2 and 4 parallel", parallel(1, 3), true},
+             {"axes 1 and 2 intersect", meet(0, 1), false},
+             {"axes 5 and 6 intersect", meet(4, 5), false},
+             {"axes 2 and 3 on different lines", apart(1, 2), false},
+             {"axes 3 and 4 on different lines", apart(2, 3), false}}};
+  }
+
+  /// UR form: h2 = h3 = h4 (an axis antiparallel to axis 2 is turned around and its joint's
+  /// sign flipped) and p_12 = p_56 = 0. POE joint origins slide freely along their axes (the
+  /// neighbouring displacements absorb the move), so joint origins 1 and 2 go to the
+  /// intersection of axes 1 and 2, and 5 and 6 to that of axes 5 and 6:
+  ///   p_12 = t h1 - u h2  =>  p_01 += t h1, p_12 = 0, p_23 -= u h2   (likewise 4, 5, 6).
+  /// Throws std::invalid_argument naming the first condition that fails by more than
+  /// max_gap (exact_gap: rounding), and by how much.
+  template <typename T>
+  static Formed<T, 6> form(const Kinematics<T>& kin, double max_gap = exact_gap) {
+    for (const Condition& c : conditions(kin))
+      if (!(c.gap <= max_gap))
+        throw std::invalid_argument(std::string("not a UR-style arm: ") + c.what + " fails by " +
+                                    detail::num(c.gap) + (c.is_angle ? " rad" : " of the arm's size"));
+    Formed<T, 6> f{kin, {1, 1, 1, 1, 1, 1}};
+    for (int j : {2, 3})
+      if (kin.H.col(j).dot(kin.H.col(1)) < T(0)) f.kin.H.col(j) *= T(-1), f.sign[j] = T(-1);
+    for (int a : {0, 4}) {  // the pairs (1, 2) and (5, 6), 0-based first joint
+      const Vec3<T> h_a = kin.H.col(a), h_b = kin.H.col(a + 1);
+      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(kin.P.col(a + 1)));
+      f.kin.P.col(a) += X.t * h_a;
+      f.kin.P.col(a + 1).setZero();
+      f.kin.P.col(a + 2) -= X.u * h_b;
+    }
+    return f;
+  }
+
+  /// The UR-structured model nearest a nearly UR-style arm: joint origins compacted, axes
+  /// 2, 3, 4 replaced by their mean direction (each keeping its sense, so joint angles mean
+  /// what they mean on kin), axes 1-2 and 5-6 made to meet where they nearly do. Throws
+  /// std::invalid_argument when kin is not within near_gap of the family.
+  template <typename T> static Kinematics<T> nearest(const Kinematics<T>& kin) {
+    Kinematics<T> k = compact(kin);
+    const Vec3<T> h2 = k.H.col(1);
+    T s[4] = {1, 1, 1, 1};
+    for (int j : {2, 3}) s[j] = k.H.col(j).dot(h2) < T(0) ? T(-1) : T(1);
+    const Vec3<T> mean = (k.H.col(1) + s[2] * k.H.col(2) + s[3] * k.H.col(3)).normalized();
+    for (int j : {1, 2, 3}) k.H.col(j) = s[j] * mean;
+    for (const Condition& c : conditions(kin))
+      if (!(c.gap <= near_gap))
+        throw std::invalid_argument(std::string("not a nearly UR-style arm: ") + c.what +
+                                    " fails by " + detail::num(c.gap) +
+                                    (c.is_angle ? " rad" : " of the arm's size") +
+                                    " (tolerance " + detail::num(near_gap) + ")");
+    for (int a : {0, 4}) {
+      const Vec3<T> h_a = k.H.col(a), h_b = k.H.col(a + 1);
+      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(k.P.col(a + 1)));
+      k.P.col(a) += X.t * h_a;
+      k.P.col(a + 1).setZero();
+      k.P.col(a + 2) -= X.u * h_b;
+    }
+    return k;
+  }
+
+  template <typename T> static Solver<T> solver(const Kinematics<T>& kin) {
+    const Formed<T, 6> f = form(kin);
+    return Solver<T>(f.kin, f.sign);
+  }
+
+  /// Branch b = 4*b1 + 2*b5 + b3 takes root b1 of q1 (shoulder), b5 of q5 (wrist) and b3 of
+  /// q3 (elbow); which root is "front" or "elbow up" depends on the arm's geometry, so the
+  /// Python Robot names branches by the measures' signs (Robot.configuration).
+  static constexpr const char* bit_names[3] = {"elbow", "wrist", "shoulder"};
+
+  /// The near-family path's branch check: the measures on the nominal model, and the pairs
+  /// of branches that a fold merges (branch bit, joint whose two roots coincide there).
+  template <typename T, typename P>
+  static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
+                                                   const lanes::Joints<T, P>& q) {
+    const URMeasures<T, P> m = ur_measures(nominal, q);
+    return {m.wrist, m.elbow, m.shoulder};
+  }
+  static constexpr int measure_count = 3;
+  static constexpr std::array<std::pair<int, int>, 3> folds = {{{4, 0}, {2, 4}, {1, 2}}};
+};
+
+}  // namespace geoik
+
+namespace geoik {
+/// All 8 solutions for kinematics in UR form (URFamily::form): URSolver<T>(kin).solve(R_0T,
+/// p_0T). Keep a URSolver, or URFamily::solver(kin) for any UR-style kin, to solve many poses.
+template <typename T>
+SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
+                              const Vec3<T>& p_0T) {
+  return URSolver<T>(kin).solve(R_0T, p_0T);
+}
+}  // namespace geoik

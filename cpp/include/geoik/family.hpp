@@ -1,0 +1,98 @@
+/// What every solver family shares: how an arm's fit to a family is measured and reported,
+/// the arm's size that makes lengths relative, and the tolerances that decide between the
+/// exact solver and the near-family path (near_family.hpp).
+///
+/// A family (families/*.hpp, listed in families.hpp) is a struct with
+///   name, dof, max_solutions       "ur", 6, 8
+///   conditions(kin)                the structure test: each condition the family needs, with
+///                                  how far kin is from it (an angle or a relative length)
+///   form(kin)                      kin in the solver's form, same forward kinematics, and the
+///                                  joint signs of any axis the form flipped; throws
+///                                  std::invalid_argument if kin is not exactly in the family
+///   nearest(kin)                   the exactly structured model nearest a nearly structured
+///                                  arm (the near-family path's start)
+///   Solver<T>                      solve_lanes / solve_branch_lanes over a lane type
+///                                  (lane_io.hpp drives them for one pose and for stacks)
+///   branch_name(b)                 what a user of such an arm calls solution b
+///   measures / folds               the near-family path's branch check (near_family.hpp)
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "geoik/axes.hpp"
+#include "geoik/kinematics.hpp"
+
+namespace geoik {
+
+/// One structural condition of a family and how far an arm is from it: `gap` is an angle
+/// (rad, sine of the angle between axes meant parallel) or a length relative to the arm's
+/// size (distance between axes meant to meet, over arm_size), so one tolerance serves arms
+/// in metres and in millimetres.
+struct Condition {
+  const char* what;  // "axes 2 and 3 parallel"
+  double gap;        // 0 when the condition holds exactly
+  bool is_angle;     // true: rad; false: relative length
+};
+
+/// The sum of the link lengths |p_12| + ... + |p_NT|: the scale of every length tolerance.
+template <typename T, int N> T arm_size(const Kinematics<T, N>& kin) {
+  T size = T(0);
+  for (int i = 1; i <= N; ++i) size += kin.P.col(i).norm();
+  return std::max(size, std::numeric_limits<T>::min());
+}
+
+/// A family applies exactly when every gap is within exact_gap (rounding of the arm's own
+/// numbers: 64 ulp of 1), and through the near-family path when every gap is within near_gap
+/// (a factory calibration moves axes by tenths of a degree and offsets by millimetres).
+constexpr double exact_gap = 64 * std::numeric_limits<double>::epsilon();
+constexpr double near_gap = 0.05;
+
+template <std::size_t K> double largest_gap(const std::array<Condition, K>& c) {
+  double g = 0;
+  for (const Condition& x : c) g = std::max(g, x.gap);
+  return g;
+}
+
+namespace detail {
+/// A length or angle for an error message, to 3 significant digits.
+inline std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+inline std::string axes_name(int i, int j) {
+  return "axes " + std::to_string(i + 1) + " and " + std::to_string(j + 1);
+}
+}  // namespace detail
+
+/// The same kinematics with each joint origin slid along its axis to the point nearest the
+/// previous joint's origin. DH origins of nearly parallel axes lie hundreds of metres away
+/// (their common normal is far off), and a nearest structured model must not inherit those
+/// lever arms: tilting a 300 m offset by 1e-5 rad moves the tool by 3 mm.
+template <typename T, int N> Kinematics<T, N> compact(const Kinematics<T, N>& kin) {
+  Vec3<T> origin[N], moved[N];
+  origin[0] = kin.P.col(0);
+  for (int i = 1; i < N; ++i) origin[i] = origin[i - 1] + kin.P.col(i);
+  moved[0] = origin[0];
+  for (int i = 1; i < N; ++i) {
+    const Vec3<T> h = kin.H.col(i);
+    moved[i] = origin[i] + h * h.dot(moved[i - 1] - origin[i]);
+  }
+  Kinematics<T, N> out = kin;
+  for (int i = 1; i < N; ++i) out.P.col(i) = moved[i] - moved[i - 1];
+  out.P.col(N) = origin[N - 1] + kin.P.col(N) - moved[N - 1];
+  return out;
+}
+
+/// Kinematics in a family's form, and the sign of each joint relative to the input's (-1
+/// where the form turned an axis around: the input's joint is then minus the form's).
+template <typename T, int N> struct Formed {
+  Kinematics<T, N> kin;
+  std::array<T, N> sign;
+};
+
+}  // namespace geoik
