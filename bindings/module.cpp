@@ -38,26 +38,27 @@ Vec3d vec3(const Array& a, const char* name) {
   return Vec3d(a.data());
 }
 
-Kinematics<double> kinematics(const Array& H, const Array& P) {
-  require_shape(H, {3, 6}, "H");
-  require_shape(P, {3, 7}, "P");
-  Kinematics<double> kin;
-  kin.H = Eigen::Map<const RowMat<3, 6>>(H.data());
-  kin.P = Eigen::Map<const RowMat<3, 7>>(P.data());
+template <int N> Kinematics<double, N> kinematics_n(const Array& H, const Array& P) {
+  require_shape(H, {3, N}, "H");
+  require_shape(P, {3, N + 1}, "P");
+  Kinematics<double, N> kin;
+  kin.H = Eigen::Map<const RowMat<3, N>>(H.data());
+  kin.P = Eigen::Map<const RowMat<3, N + 1>>(P.data());
   return kin;
 }
 
-Kinematics<double> kinematics(const Array& H, const Array& P, const Array& R_6T) {
+template <int N = 6>
+Kinematics<double, N> kinematics(const Array& H, const Array& P, const Array& R_6T) {
   require_shape(R_6T, {3, 3}, "R_6T");
-  Kinematics<double> kin = kinematics(H, P);
+  Kinematics<double, N> kin = kinematics_n<N>(H, P);
   kin.R_6T = Eigen::Map<const RowMat<3, 3>>(R_6T.data());
   return kin;
 }
 
-py::tuple to_numpy(const Kinematics<double>& kin) {
-  Array H({3, 6}), P({3, 7}), R({3, 3});
-  Eigen::Map<RowMat<3, 6>>(H.mutable_data()) = kin.H;
-  Eigen::Map<RowMat<3, 7>>(P.mutable_data()) = kin.P;
+template <int N> py::tuple to_numpy(const Kinematics<double, N>& kin) {
+  Array H({3, N}), P({3, N + 1}), R({3, 3});
+  Eigen::Map<RowMat<3, N>>(H.mutable_data()) = kin.H;
+  Eigen::Map<RowMat<3, N + 1>>(P.mutable_data()) = kin.P;
   Eigen::Map<RowMat<3, 3>>(R.mutable_data()) = kin.R_6T;
   return py::make_tuple(H, P, R);
 }
@@ -68,9 +69,9 @@ Array roots(const SolutionSet<double, 2>& s) {
   return theta;
 }
 
-/// FK of a stack of joint vectors: q (N, 6) -> R (N, 3, 3), p (N, 3).
-py::tuple fwdkin_batch(const Kinematics<double>& kin, const Array& q) {
-  require_shape(q, {-1, 6}, "q");
+/// FK of a stack of joint vectors: q (n, N) -> R (n, 3, 3), p (n, 3).
+template <int N> py::tuple fwdkin_batch(const Kinematics<double, N>& kin, const Array& q) {
+  require_shape(q, {-1, N}, "q");
   const py::ssize_t n = q.shape(0);
   Array R({n, py::ssize_t(3), py::ssize_t(3)}), p({n, py::ssize_t(3)});
   const double* q_in = q.data();
@@ -79,12 +80,21 @@ py::tuple fwdkin_batch(const Kinematics<double>& kin, const Array& q) {
   {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < n; ++i) {
-      const Pose<double> X = fwdkin(kin, Vec6d(q_in + 6 * i));
+      const Pose<double> X = fwdkin(kin, VecN<double, N>(q_in + N * i));
       Eigen::Map<RowMat<3, 3>>(R_out + 9 * i) = X.R;
       Eigen::Map<Vec3d>(p_out + 3 * i) = X.p;
     }
   }
   return py::make_tuple(R, p);
+}
+
+/// Calls f(Family{}) for the registered family called `name`; ValueError for another name.
+template <typename Fn> void with_family(const std::string& name, Fn&& f) {
+  bool found = false;
+  for_each_family([&](auto family) {
+    if (!found && name == decltype(family)::name) found = true, f(family);
+  });
+  if (!found) throw py::value_error("_core: unknown family '" + name + "'");
 }
 
 /// max |M^T M - I| of one matrix; NaN if an entry is not finite (maxCoeff may skip NaNs).
@@ -127,36 +137,15 @@ bool one_pose(const py::handle& R_in, const py::handle& p_in, double rotation_to
          R_0T.determinant() > 0;
 }
 
-/// ik_one's answer for a pose that one_pose accepts: (Q (8, 6), is_ls (8,)) from
-/// all(R, p, Q, is_ls), or for a branch in [0, 8) (q (6,), is_ls) from one(R, p, branch),
-/// a pair (joints, flag); None for a pose one_pose does not take.
-template <typename All, typename One>
-py::object ik_one_answer(const py::handle& R_in, const py::handle& p_in, double rotation_tol,
-                         int branch, const All& all, const One& one) {
-  Mat3d R_0T;
-  Vec3d p_0T;
-  if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
-  if (branch >= 0) {
-    const std::pair<Vec6d, bool> sol = one(R_0T, p_0T, branch);
-    Array q(6);
-    Eigen::Map<Vec6d>(q.mutable_data()) = sol.first;
-    return py::make_tuple(q, py::bool_(sol.second));
-  }
-  Array Q({8, 6});
-  py::array_t<bool> is_ls(8);
-  all(R_0T, p_0T, Q.mutable_data(), is_ls.mutable_data());
-  return py::make_tuple(Q, is_ls);
-}
-
 /// The pose-stack arguments of the ik methods, checked; mask holds valid's copy if given.
 const bool* stack_arguments(const Array& R, const Array& p, const py::object& valid, int threads,
-                            int branch,
+                            int branch, int max_solutions,
                             py::array_t<bool, py::array::c_style | py::array::forcecast>& mask) {
   require_shape(R, {-1, 3, 3}, "R");
   require_shape(p, {-1, 3}, "p");
   if (R.shape(0) != p.shape(0)) throw py::value_error("_core: R and p differ in length");
   if (threads < 1) throw py::value_error("_core: threads must be at least 1");
-  if (branch > 7) throw py::value_error("_core: branch must be in [0, 8)");
+  if (branch >= max_solutions) throw py::value_error("_core: branch out of range");
   if (valid.is_none()) return nullptr;
   mask = valid.cast<py::array_t<bool, py::array::c_style | py::array::forcecast>>();
   if (mask.ndim() != 1 || mask.shape(0) != R.shape(0))
@@ -164,110 +153,94 @@ const bool* stack_arguments(const Array& R, const Array& p, const py::object& va
   return mask.data();
 }
 
-/// A UR-form arm ready to solve stacks of poses: holds its geoik::URStackSolver.
-struct StackSolver {
-  URStackSolver<double> stack;
+/// An arm exactly in family F, ready to solve: its closed-form solver (lane_io.hpp runs one
+/// pose and stacks through the same lanes code).
+template <typename F> struct ExactSolver {
+  typename F::template Solver<double> solver;
   double rotation_tol;
+  static constexpr int M = F::max_solutions, N = F::dof;
 
   /// The one-pose fast path: R a float64 (3, 3) array and p a float64 (3,) array, both
-  /// finite, R a rotation within rotation_tol. Returns (Q (8, 6), is_ls (8,)), or for a
-  /// branch in [0, 8) that solution alone, (q (6,), is_ls); None for anything else, which the
-  /// Python layer then checks and answers with a clear error.
+  /// finite, R a rotation within rotation_tol. Returns (Q (M, dof), is_ls (M,)), or for a
+  /// branch in [0, M) that solution alone, (q (dof,), is_ls); None for anything else, which
+  /// the Python layer then checks and answers with a clear error.
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
-    const URSolver<double>& scalar = stack.scalar();
-    return ik_one_answer(
-        R_in, p_in, rotation_tol, branch,
-        [&](const Mat3d& R, const Vec3d& p, double* Q, bool* is_ls) {
-          const auto sol = scalar.solve(R, p);
-          for (int j = 0; j < 8; ++j) {
-            Eigen::Map<Vec6d>(Q + 6 * j) = sol[j];
-            is_ls[j] = sol.is_ls[j];
-          }
-        },
-        [&](const Mat3d& R, const Vec3d& p, int b) { return scalar.solve_branch(R, p, b); });
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    const RowMat<3, 3> R = R_0T;
+    if (branch >= 0) {
+      Array q(N);
+      bool is_ls;
+      lanes::solve_pose(solver, R.data(), p_0T.data(), branch, q.mutable_data(), &is_ls);
+      return py::make_tuple(q, py::bool_(is_ls));
+    }
+    Array Q({M, N});
+    py::array_t<bool> is_ls(M);
+    lanes::solve_pose(solver, R.data(), p_0T.data(), -1, Q.mutable_data(), is_ls.mutable_data());
+    return py::make_tuple(Q, is_ls);
   }
 
-  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls (N, 8); for a branch in [0, 8) only that
-  /// solution, Q (N, 6), is_ls (N,). The GIL is released while solving.
-  /// valid (N,) bool or None: poses with valid[i] false are not solved; their rows are NaN
-  /// and flagged least-squares. Outputs are allocated once, inputs are read in place.
+  /// R (n, 3, 3), p (n, 3) -> Q (n, M, dof), is_ls (n, M); for a branch in [0, M) only that
+  /// solution, Q (n, dof), is_ls (n,). The GIL is released while solving. valid (n,) bool
+  /// or None: rows of poses with valid[i] false are NaN, flagged least-squares. Each pose's
+  /// answer depends on that pose alone (the last pass is padded with copies of its last
+  /// pose), so any split among threads gives the same bits.
   py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
                int branch) const {
     py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
-    const bool* ok = stack_arguments(R, p, valid, threads, branch, mask);
+    const bool* ok = stack_arguments(R, p, valid, threads, branch, M, mask);
     const py::ssize_t n = R.shape(0);
-    const int rows = branch < 0 ? 8 : 1;  // solutions per pose
-    Array Q = branch < 0 ? Array({n, py::ssize_t(8), py::ssize_t(6)}) : Array({n, py::ssize_t(6)});
-    py::array_t<bool> is_ls = branch < 0 ? py::array_t<bool>({n, py::ssize_t(8)})
+    const int rows = branch < 0 ? M : 1;
+    Array Q = branch < 0 ? Array({n, py::ssize_t(M), py::ssize_t(N)}) : Array({n, py::ssize_t(N)});
+    py::array_t<bool> is_ls = branch < 0 ? py::array_t<bool>({n, py::ssize_t(M)})
                                          : py::array_t<bool>(n);
-    const double* R_in = R.data();
-    const double* p_in = p.data();
+    const double *R_in = R.data(), *p_in = p.data();
     double* Q_out = Q.mutable_data();
     bool* ls_out = is_ls.mutable_data();
-    // Poses [begin, end), begin a multiple of the SIMD width W: each thread writes only its
-    // own rows. Every pose goes through the same path (SIMD block i / W, or the scalar tail
-    // of the last block) whatever the thread count and the invalid poses around it, so
-    // results do not depend on either: an invalid pose is replaced by the identity in a copy
-    // of its block, and its rows are then overwritten with NaN, flagged least-squares.
-    constexpr int W = URStackSolver<double>::W;
     const auto solve_range = [&](py::ssize_t begin, py::ssize_t end) {
-      for (py::ssize_t i = begin; i < end; i += W) {
-        const int m = int(std::min<py::ssize_t>(W, end - i));
-        const bool all_ok = !ok || std::all_of(ok + i, ok + i + m, [](bool b) { return b; });
-        const auto solve = [&](const double* R_b, const double* p_b) {
-          if (branch < 0)
-            stack.solve(m, R_b, p_b, Q_out + 48 * i, ls_out + 8 * i);
-          else
-            stack.solve_branch(m, R_b, p_b, branch, Q_out + 6 * i, ls_out + i);
-        };
-        if (all_ok) {
-          solve(R_in + 9 * i, p_in + 3 * i);
-          continue;
-        }
-        std::array<double, 9 * W> R_b;
-        std::array<double, 3 * W> p_b{};
-        for (int j = 0; j < m; ++j) {
-          const bool good = ok[i + j];
-          for (int k = 0; k < 9; ++k)  // identity: entries 0, 4, 8
-            R_b[9 * j + k] = good ? R_in[9 * (i + j) + k] : double(k % 4 == 0);
-          for (int k = 0; k < 3; ++k) p_b[3 * j + k] = good ? p_in[3 * (i + j) + k] : 0.0;
-        }
-        solve(R_b.data(), p_b.data());
-        for (int j = 0; j < m; ++j)
-          if (!ok[i + j]) {
-            std::fill(Q_out + 6 * rows * (i + j), Q_out + 6 * rows * (i + j + 1), std::nan(""));
-            std::fill(ls_out + rows * (i + j), ls_out + rows * (i + j + 1), true);
+      lanes::solve_poses(solver, end - begin, R_in + 9 * begin, p_in + 3 * begin, branch,
+                         Q_out + rows * N * begin, ls_out + rows * begin);
+      if (ok)
+        for (py::ssize_t i = begin; i < end; ++i)
+          if (!ok[i]) {
+            std::fill(Q_out + rows * N * i, Q_out + rows * N * (i + 1), std::nan(""));
+            std::fill(ls_out + rows * i, ls_out + rows * (i + 1), true);
           }
-      }
     };
     {
       py::gil_scoped_release release;
-      parallel_chunks(n, threads, 4096, W, solve_range);
+      parallel_chunks(n, threads, 4096, lanes::Pack<double>::size, solve_range);
     }
     return py::make_tuple(Q, is_ls);
   }
 };
 
-/// A calibrated arm (CalibratedURSolver): the same ik and ik_one as StackSolver, and
+/// An arm nearly in family F (NearFamilySolver): the same ik and ik_one as ExactSolver, and
 /// ik_refined with the per-solution figures.
-struct CalibratedSolver {
-  CalibratedURSolver<double> solver;
+template <typename F> struct NearSolver {
+  NearFamilySolver<F, double> solver;
   double rotation_tol;
+  static constexpr int M = F::max_solutions;
 
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
-    return ik_one_answer(
-        R_in, p_in, rotation_tol, branch,
-        [&](const Mat3d& R, const Vec3d& p, double* Q, bool* is_ls) {
-          const auto sol = solver.solve(R, p);
-          for (int j = 0; j < 8; ++j) {
-            Eigen::Map<Vec6d>(Q + 6 * j) = sol.sol[j].q;
-            is_ls[j] = sol.is_ls[j];
-          }
-        },
-        [&](const Mat3d& R, const Vec3d& p, int b) {
-          const auto one = solver.solve_branch(R, p, b);
-          return std::pair<Vec6d, bool>{one.first.q, one.second};
-        });
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    if (branch >= 0) {
+      const auto one = solver.solve_branch(R_0T, p_0T, branch);
+      Array q(6);
+      Eigen::Map<Vec6d>(q.mutable_data()) = one.first.q;
+      return py::make_tuple(q, py::bool_(one.second));
+    }
+    const auto sol = solver.solve(R_0T, p_0T);
+    Array Q({M, 6});
+    py::array_t<bool> is_ls(M);
+    for (int j = 0; j < M; ++j) {
+      Eigen::Map<Vec6d>(Q.mutable_data() + 6 * j) = sol.sol[j].q;
+      is_ls.mutable_data()[j] = sol.is_ls[j];
+    }
+    return py::make_tuple(Q, is_ls);
   }
 
   py::tuple ik(const Array& R, const Array& p, const py::object& valid, int threads,
@@ -276,18 +249,18 @@ struct CalibratedSolver {
     return py::make_tuple(all[0], all[1]);
   }
 
-  /// R (N, 3, 3), p (N, 3) -> Q (N, 8, 6), is_ls, position_error, orientation_error,
-  /// iterations, converged (N, 8); for a branch in [0, 8) only that solution, (N, 6) and (N,).
-  /// Invalid poses (valid[i] false) get NaN rows and errors, flagged, 0 iterations.
+  /// R (n, 3, 3), p (n, 3) -> Q (n, M, 6), is_ls, position_error, orientation_error,
+  /// iterations, converged (n, M); for a branch in [0, M) only that solution, (n, 6) and
+  /// (n,). Invalid poses (valid[i] false, or not finite) get NaN rows and errors, flagged.
   py::tuple ik_refined(const Array& R, const Array& p, const py::object& valid, int threads,
                        int branch) const {
     py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
-    const bool* ok = stack_arguments(R, p, valid, threads, branch, mask);
+    const bool* ok = stack_arguments(R, p, valid, threads, branch, M, mask);
     const py::ssize_t n = R.shape(0);
-    const int rows = branch < 0 ? 8 : 1;
+    const int rows = branch < 0 ? M : 1;
     const auto shape = [&](bool with_q) {
       std::vector<py::ssize_t> s{n};
-      if (branch < 0) s.push_back(8);
+      if (branch < 0) s.push_back(M);
       if (with_q) s.push_back(6);
       return s;
     };
@@ -308,24 +281,24 @@ struct CalibratedSolver {
       const double nan = std::nan("");
       const Refinement<double> none{Vec6d::Constant(nan), nan, nan, 0, false};
       for (py::ssize_t i = begin; i < end; ++i) {
-        if (ok && !ok[i]) {
+        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
+        const Vec3d p_0T(p_in + 3 * i);
+        if ((ok && !ok[i]) || !R_0T.allFinite() || !p_0T.allFinite()) {
           for (int j = 0; j < rows; ++j) put(rows * i + j, none, true);
           continue;
         }
-        const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * i);
-        const Vec3d p_0T(p_in + 3 * i);
         if (branch >= 0) {
           const auto one = solver.solve_branch(R_0T, p_0T, branch);
           put(i, one.first, one.second);
           continue;
         }
         const auto sol = solver.solve(R_0T, p_0T);
-        for (int j = 0; j < 8; ++j) put(8 * i + j, sol.sol[j], sol.is_ls[j]);
+        for (int j = 0; j < M; ++j) put(M * i + j, sol.sol[j], sol.is_ls[j]);
       }
     };
     {
       py::gil_scoped_release release;
-      parallel_chunks(n, threads, 16, 1, solve_range);  // ~10 us a pose
+      parallel_chunks(n, threads, 16, 1, solve_range);  // ~5 us a pose
     }
     return py::make_tuple(Q, is_ls, pos, ori, iterations, converged);
   }
@@ -405,7 +378,8 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("alpha"), py::arg("a"), py::arg("d"), py::arg("theta"));
 
   m.def("fwdkin", [](const Array& H, const Array& P, const Array& R_6T, const Array& q) {
-    return fwdkin_batch(kinematics(H, P, R_6T), q);
+    if (H.ndim() == 2 && H.shape(1) == 7) return fwdkin_batch(kinematics<7>(H, P, R_6T), q);
+    return fwdkin_batch(kinematics<6>(H, P, R_6T), q);
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
 
   m.def("refine", [](const Array& H, const Array& P, const Array& R_6T, const Array& R,
@@ -443,35 +417,122 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("R"), py::arg("p"), py::arg("Q"),
      py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"));
 
-  m.def("to_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
-                         double tol_length) {
-    try {
-      return to_numpy(to_ur_form(kinematics(H, P, R_6T), tol_angle, tol_length));
-    } catch (const std::invalid_argument& e) {
-      throw py::value_error(e.what());
-    }
-  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol_angle"), py::arg("tol_length"));
+  m.def("families", [] {
+    // The registry (geoik/families.hpp): name, title, dof, max_solutions, branch bit names.
+    py::list out;
+    for_each_family([&](auto family) {
+      using F = decltype(family);
+      py::list bits;
+      for (const char* b : F::bit_names) bits.append(b);
+      out.append(py::dict(py::arg("name") = F::name, py::arg("title") = F::title,
+                          py::arg("dof") = F::dof, py::arg("max_solutions") = F::max_solutions,
+                          py::arg("bit_names") = bits));
+    });
+    return out;
+  });
 
-  m.def("nearest_ur_model", [](const Array& H, const Array& P, const Array& R_6T, double tol) {
-    try {
-      return to_numpy(nearest_ur_model(kinematics(H, P, R_6T), tol));
-    } catch (const std::invalid_argument& e) {
-      throw py::value_error(e.what());
-    }
-  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol"));
+  m.def("conditions", [](const std::string& name, const Array& H, const Array& P) {
+    // The family's structure test on (H, P): a list of (condition, gap, is_angle).
+    py::list out;
+    with_family(name, [&](auto family) {
+      for (const Condition& c : decltype(family)::conditions(kinematics_n<6>(H, P)))
+        out.append(py::make_tuple(c.what, c.gap, c.is_angle));
+    });
+    return out;
+  }, py::arg("family"), py::arg("H"), py::arg("P"));
+
+  m.def("form", [](const std::string& name, const Array& H, const Array& P, const Array& R_6T) {
+    // (H, P, R_6T, sign) in the family's form; ValueError if not exactly in the family.
+    py::tuple out;
+    with_family(name, [&](auto family) {
+      try {
+        const auto f = decltype(family)::form(kinematics(H, P, R_6T));
+        const py::tuple k = to_numpy(f.kin);
+        Array sign(6);
+        std::copy(f.sign.begin(), f.sign.end(), sign.mutable_data());
+        out = py::make_tuple(k[0], k[1], k[2], sign);
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(e.what());
+      }
+    });
+    return out;
+  }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"));
+
+  m.def("nearest", [](const std::string& name, const Array& H, const Array& P,
+                      const Array& R_6T) {
+    // The family's exactly structured model nearest (H, P, R_6T); ValueError if not near.
+    py::tuple out;
+    with_family(name, [&](auto family) {
+      try {
+        out = to_numpy(decltype(family)::nearest(kinematics(H, P, R_6T)));
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(e.what());
+      }
+    });
+    return out;
+  }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"));
 
   m.def("compact", [](const Array& H, const Array& P, const Array& R_6T) {
     return to_numpy(compact(kinematics(H, P, R_6T)));
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"));
 
-  m.def("is_ur_form", [](const Array& H, const Array& P, const Array& R_6T, double tol_angle,
-                         double tol_length) {
-    return is_ur_form(kinematics(H, P, R_6T), tol_angle, tol_length);
-  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("tol_angle"), py::arg("tol_length"));
+  m.def("exact_solver", [](const std::string& name, const Array& H, const Array& P,
+                           const Array& R_6T, double rotation_tol) {
+    py::object out;
+    with_family(name, [&](auto family) {
+      using F = decltype(family);
+      try {
+        out = py::cast(ExactSolver<F>{F::solver(kinematics(H, P, R_6T)), rotation_tol});
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(e.what());
+      }
+    });
+    return out;
+  }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("rotation_tol"));
+
+  m.def("near_solver", [](const std::string& name, const Array& H, const Array& P,
+                          const Array& R_6T, const Array& H_n, const Array& P_n,
+                          const Array& R_6T_n, double rotation_tol, double tol_p, double tol_R,
+                          int max_iterations, int corrections, double singular_band,
+                          double same_tol, double fold_nudge) {
+    const NearOptions<double> options{tol_p, tol_R, max_iterations, corrections,
+                                      singular_band, same_tol, fold_nudge};
+    py::object out;
+    with_family(name, [&](auto family) {
+      using F = decltype(family);
+      try {
+        out = py::cast(NearSolver<F>{
+            NearFamilySolver<F, double>(kinematics(H, P, R_6T), kinematics(H_n, P_n, R_6T_n),
+                                        options),
+            rotation_tol});
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(e.what());
+      }
+    });
+    return out;
+  }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("H_nominal"),
+     py::arg("P_nominal"), py::arg("R_6T_nominal"), py::arg("rotation_tol"), py::arg("tol_p"),
+     py::arg("tol_R"), py::arg("max_iterations"), py::arg("corrections"),
+     py::arg("singular_band"), py::arg("same_tol"), py::arg("fold_nudge"));
+
+  m.def("ur_measures", [](const Array& H, const Array& P, const Array& R_6T, const Array& q) {
+    // The UR family's three signed singular measures of each q (n, 6): (n, 3).
+    const Kinematics<double> kin = kinematics(H, P, R_6T);
+    require_shape(q, {-1, 6}, "q");
+    const py::ssize_t n = q.shape(0);
+    Array out({n, py::ssize_t(3)});
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const auto m = ur_measures(kin, lanes::one_lane(Vec6d(q.data() + 6 * i)));
+      out.mutable_data()[3 * i] = m.wrist.v;
+      out.mutable_data()[3 * i + 1] = m.elbow.v;
+      out.mutable_data()[3 * i + 2] = m.shoulder.v;
+    }
+    return out;
+  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
 
   m.def("axis_relations", [](const Array& H, const Array& P) {
     // sin of the angle and distance between every pair of axes, (6, 6) each.
-    const Kinematics<double> kin = kinematics(H, P);
+    const Kinematics<double> kin = kinematics_n<6>(H, P);
     Array s({6, 6}), dist({6, 6});
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
@@ -497,33 +558,18 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(to_numpy(robots::ur_kin<double>(*dh)), lengths);
   }, py::arg("name"));
 
-  py::class_<StackSolver>(m, "URSolver")
-      .def(py::init([](const Array& H, const Array& P, const Array& R_6T, double rotation_tol) {
-             return StackSolver{URStackSolver<double>(kinematics(H, P, R_6T)), rotation_tol};
-           }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("rotation_tol"))
-      .def("ik_one", &StackSolver::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
-      .def("ik", &StackSolver::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
-           py::arg("threads") = 1, py::arg("branch") = -1);
-
-  py::class_<CalibratedSolver>(m, "CalibratedSolver")
-      .def(py::init([](const Array& H, const Array& P, const Array& R_6T, const Array& H_n,
-                       const Array& P_n, const Array& R_6T_n, double rotation_tol, double tol_p,
-                       double tol_R, int max_iterations, int corrections, double singular_band,
-                       double same_tol, double fold_nudge) {
-             const CalibratedOptions<double> options{tol_p, tol_R, max_iterations, corrections,
-                                                     singular_band, same_tol, fold_nudge};
-             return CalibratedSolver{
-                 CalibratedURSolver<double>(kinematics(H, P, R_6T), kinematics(H_n, P_n, R_6T_n),
-                                            options),
-                 rotation_tol};
-           }), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("H_nominal"),
-           py::arg("P_nominal"), py::arg("R_6T_nominal"), py::arg("rotation_tol"),
-           py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"), py::arg("corrections"),
-           py::arg("singular_band"), py::arg("same_tol"), py::arg("fold_nudge"))
-      .def("ik_one", &CalibratedSolver::ik_one, py::arg("R"), py::arg("p"),
-           py::arg("branch") = -1)
-      .def("ik", &CalibratedSolver::ik, py::arg("R"), py::arg("p"),
-           py::arg("valid") = py::none(), py::arg("threads") = 1, py::arg("branch") = -1)
-      .def("ik_refined", &CalibratedSolver::ik_refined, py::arg("R"), py::arg("p"),
-           py::arg("valid") = py::none(), py::arg("threads") = 1, py::arg("branch") = -1);
+  for_each_family([&](auto family) {
+    using F = decltype(family);
+    const std::string exact = std::string(F::name) + "_exact", near = std::string(F::name) + "_near";
+    py::class_<ExactSolver<F>>(m, exact.c_str())
+        .def("ik_one", &ExactSolver<F>::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
+        .def("ik", &ExactSolver<F>::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
+             py::arg("threads") = 1, py::arg("branch") = -1);
+    py::class_<NearSolver<F>>(m, near.c_str())
+        .def("ik_one", &NearSolver<F>::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
+        .def("ik", &NearSolver<F>::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
+             py::arg("threads") = 1, py::arg("branch") = -1)
+        .def("ik_refined", &NearSolver<F>::ik_refined, py::arg("R"), py::arg("p"),
+             py::arg("valid") = py::none(), py::arg("threads") = 1, py::arg("branch") = -1);
+  });
 }
