@@ -8,7 +8,8 @@ import pytest
 import geoik
 from geoik import limits as lim
 from geoik import paths, posesets
-from geoik.calibrated import SAME_TOL, CalibratedURRobot, nominal_dh, perturbed_dh
+from geoik.presets import nominal_dh, perturbed_dh
+from geoik.robot import SAME_TOL
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
 from helpers import random_q
@@ -21,12 +22,17 @@ def calibration(seed):
     return perturbed_dh("ur5e", np.random.default_rng(seed))
 
 
+def arm_size(robot):
+    return np.linalg.norm(robot.kin.P[:, 1:], axis=0).sum()
+
+
 def check_exact(robot, R, p, Q, is_ls):
-    """Every solution not flagged reproduces its pose on the exact model to 1e-12."""
+    """Every solution not flagged reproduces its pose on the exact model to 1e-12 (position
+    relative to the arm's size)."""
     assert np.isfinite(Q).all()
     R_ik, p_ik = robot.fk(Q)
     exact = ~is_ls
-    assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12
+    assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12 * arm_size(robot)
     assert rotation_angle(R_ik, R[..., None, :, :])[exact].max() <= 1e-12
 
 
@@ -45,16 +51,18 @@ def check_round_trip(robot, n, seed, min_recovered):
 
 
 def test_exact_ur_dh_stays_analytic():
-    assert type(geoik.URRobot.from_dh(ALPHA, A, D)) is geoik.URRobot
+    robot = geoik.Robot.from_dh(ALPHA, A, D)
+    assert robot.exact and robot.family.name == "ur" and robot.nominal is robot.kin
 
 
 @pytest.mark.parametrize("seed", [0, 1])
 def test_calibrated_round_trip(seed):
-    robot = geoik.URRobot.from_dh(*calibration(seed))
-    assert isinstance(robot, CalibratedURRobot)
+    robot = geoik.Robot.from_dh(*calibration(seed))
+    assert not robot.exact and robot.family.name == "ur"
     # The nominal (nearest UR) model alone misses the exact one by millimetres.
     q = random_q(np.random.default_rng(60), 500)
-    nominal = geoik.URRobot(robot.kin)
+    nominal = geoik.Robot(robot.nominal)
+    assert nominal.exact
     assert np.linalg.norm(nominal.fk(q)[1] - robot.fk(q)[1], axis=-1).max() > 1e-3
     # Measured: 99.6-99.75% of generating q among the solutions not flagged (2,000 poses,
     # seeds 0-2); the rest lie near singularities (see calibrated_ik.hpp).
@@ -65,14 +73,14 @@ def test_near_parallel_axes_with_huge_dh_offsets():
     # alpha2 = 1e-5 rad with d2 = +300 m, d3 = -300 m: 3 mm between axes 2 and 3 far away.
     alpha, d = ALPHA.copy(), D.copy()
     alpha[1], d[1], d[2] = 1e-5, 300.0, -300.0
-    robot = geoik.URRobot.from_dh(alpha, A, d)
-    assert isinstance(robot, CalibratedURRobot)
-    assert np.abs(robot.kin.P).max() < 1.0  # the nearest UR model has compact offsets
+    robot = geoik.Robot.from_dh(alpha, A, d)
+    assert not robot.exact
+    assert np.abs(robot.nominal.P).max() < 1.0  # the nearest UR model has compact offsets
     check_round_trip(robot, 500, 62, 0.99)
 
 
 def test_unreachable_poses_are_flagged():
-    robot = geoik.URRobot.from_dh(*calibration(3))
+    robot = geoik.Robot.from_dh(*calibration(3))
     R, p = robot.fk(random_q(np.random.default_rng(63), 20))
     sol = robot.ik(R, 3.0 * p / np.linalg.norm(p, axis=1)[:, None])
     assert sol.is_ls.all() and np.isfinite(sol.q).all()
@@ -81,7 +89,7 @@ def test_unreachable_poses_are_flagged():
 
 
 def test_tool_on_a_calibrated_arm():
-    robot = geoik.URRobot.from_dh(*calibration(4))
+    robot = geoik.Robot.from_dh(*calibration(4))
     T_tool = transform(geoik.rot([0, 0, 1], 0.3), [0.01, 0.02, 0.15])
     tcp = robot.with_tool(T_tool)
     q = random_q(np.random.default_rng(64), 100)
@@ -92,21 +100,29 @@ def test_tool_on_a_calibrated_arm():
 def test_an_arm_far_from_ur_structure_is_refused():
     alpha = ALPHA.copy()
     alpha[1] = np.deg2rad(10)
-    with pytest.raises(ValueError, match=r"not a nearly UR-style arm: axes 2, 3, 4 are"):
-        geoik.URRobot.from_dh(alpha, A, D)
+    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*ur: no "
+                                         r"\(largest gap: axes 2 and 3 parallel, 0.174 rad\)"):
+        geoik.Robot.from_dh(alpha, A, D)
 
 
 def test_singular_sets_converge_or_are_flagged():
     # Poses made at the nominal model's singular joints, on the exact model: next to the exact
     # arm's singularities, where the solutions move fast with the pose. Never silently wrong.
-    robot = geoik.URRobot.from_dh(*calibration(5))
+    robot = geoik.Robot.from_dh(*calibration(5))
     rng = np.random.default_rng(66)
     for make, least in ((posesets.wrist, 0.3), (posesets.elbow, 0.98),
                         (posesets.shoulder, 0.95)):
         s = make(robot, 300, rng)
         info = robot.ik_refined(s.R, s.p)
         check_exact(robot, s.R, s.p, info.q, info.is_ls)
-        assert (info.converged | info.is_ls).all()
+        # Every solution not flagged converged, and the solver's own error figures are the
+        # errors our forward kinematics measures.
+        exact = ~info.is_ls
+        assert info.converged[exact].all()
+        R_ik, p_ik = robot.fk(info.q)
+        measured = np.linalg.norm(p_ik - s.p[:, None], axis=-1)
+        np.testing.assert_allclose(info.position_error[exact], measured[exact], rtol=0,
+                                   atol=1e-15)
         # Measured (generating q among the solutions, 1,000 poses, three calibrations): 99.0%
         # elbow, 97.0% shoulder, and 49.4% wrist (here, 300 poses: 99.3%, 96.3%, 34%): at
         # q5 = 0 on the exact arm many q are among the solutions that exist only as the nominal
@@ -116,7 +132,7 @@ def test_singular_sets_converge_or_are_flagged():
 
 
 def test_no_two_unflagged_solutions_coincide():
-    robot = geoik.URRobot.from_dh(*calibration(6))
+    robot = geoik.Robot.from_dh(*calibration(6))
     q = random_q(np.random.default_rng(67), 1000)
     Q, is_ls = robot.ik(*robot.fk(q))
     gap = np.abs(wrapped(Q[:, :, None] - Q[:, None])).max(-1)
@@ -125,7 +141,7 @@ def test_no_two_unflagged_solutions_coincide():
 
 
 def test_branches_threads_and_invalid_poses():
-    robot = geoik.URRobot.from_dh(*calibration(7))
+    robot = geoik.Robot.from_dh(*calibration(7))
     q = random_q(np.random.default_rng(68), 300)
     R, p = robot.fk(q)
     sol = robot.ik(R, p)
@@ -154,7 +170,7 @@ def test_branches_threads_and_invalid_poses():
 
 def test_limits_and_every_variant():
     limits = lim.preset_limits("ur5e")
-    robot = geoik.URRobot.from_dh(*calibration(9), limits=limits)
+    robot = geoik.Robot.from_dh(*calibration(9), limits=limits)
     q = random_q(np.random.default_rng(69), 20)
     for q_i in q:
         R, p = robot.fk(q_i)
@@ -167,7 +183,7 @@ def test_limits_and_every_variant():
 
 
 def test_nearest_to_a_seed():
-    robot = geoik.URRobot.from_dh(*calibration(10), limits=lim.preset_limits("ur5e"))
+    robot = geoik.Robot.from_dh(*calibration(10), limits=lim.preset_limits("ur5e"))
     q = random_q(np.random.default_rng(70), 500)
     R, p = robot.fk(q)
     seed = q + np.random.default_rng(71).normal(scale=1e-3, size=q.shape)
@@ -186,7 +202,7 @@ def test_nearest_to_a_seed():
 
 
 def test_path_on_a_calibrated_arm():
-    robot = geoik.URRobot.from_dh(*calibration(11))
+    robot = geoik.Robot.from_dh(*calibration(11))
     q0 = np.array([0.4, -1.2, 1.4, -1.6, -1.5, 0.3])
     q1 = np.array([1.4, -0.8, 0.9, -1.0, -1.2, 1.0])
     T0, T1 = transform(*robot.fk(q0)), transform(*robot.fk(q1))
@@ -201,7 +217,7 @@ def test_path_on_a_calibrated_arm():
 
 
 def test_base_on_a_calibrated_arm():
-    robot = geoik.URRobot.from_dh(*calibration(12))
+    robot = geoik.Robot.from_dh(*calibration(12))
     T_base = transform(geoik.rot([1, 1, 0] / np.sqrt(2), 0.4), [0.5, -0.2, 0.8])
     placed = robot.with_base(T_base)
     q = random_q(np.random.default_rng(73), 100)
@@ -213,7 +229,7 @@ def test_base_on_a_calibrated_arm():
 def test_path_through_the_wrist_singularity_of_a_calibrated_arm():
     # A joint-space line through q5 = 0: the path's poses are reached by the q that made
     # them, and following them recovers those q (by continuation from the previous one).
-    robot = geoik.URRobot.from_dh(*calibration(13))
+    robot = geoik.Robot.from_dh(*calibration(13))
     s = np.linspace(0, 1, 201)[:, None]
     q_a = np.array([0.5, -1.1, 1.2, -0.8, 0.4, 0.3])
     q_b = np.array([0.9, -0.9, 1.0, -0.5, -0.4, 1.1])
@@ -227,8 +243,8 @@ def test_path_through_the_wrist_singularity_of_a_calibrated_arm():
 @pytest.mark.parametrize("name", geoik.robots())
 def test_every_preset_calibrated(name):
     # Measured, 500 poses x 3 calibrations per preset: 99.2-100% found, all within 1e-12.
-    robot = geoik.URRobot.from_dh(*perturbed_dh(name, np.random.default_rng(75)))
-    assert isinstance(robot, CalibratedURRobot)
+    robot = geoik.Robot.from_dh(*perturbed_dh(name, np.random.default_rng(75)))
+    assert not robot.exact
     check_round_trip(robot, 300, 76, 0.98)
 
 
@@ -238,7 +254,7 @@ def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
     # along each near-singular branch's family. Measured on these 300 poses: 34% among the
     # 8, 92.7% with ik_all (448 rows a pose, 2pi variants included); every row exact, none
     # listed twice.
-    robot = geoik.URRobot.from_dh(*calibration(5))
+    robot = geoik.Robot.from_dh(*calibration(5))
     s = posesets.wrist(robot, 300, np.random.default_rng(66))
     in_8 = in_all = 0
     for R, p, q in zip(s.R, s.p, s.q):
@@ -260,7 +276,7 @@ def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
 
 
 def test_refine_from_checks_its_start():
-    robot = geoik.URRobot.from_dh(*calibration(14))
+    robot = geoik.Robot.from_dh(*calibration(14))
     R, p = robot.fk(np.array([0.3, -1.0, 1.0, -0.5, 1.0, 0.2]))
     q, ok = robot.refine_from(R, p, [0.31, -1.0, 1.0, -0.5, 1.0, 0.2])
     assert ok and np.abs(wrapped(q - [0.3, -1.0, 1.0, -0.5, 1.0, 0.2])).max() < 1e-9

@@ -5,7 +5,7 @@ import pytest
 
 import geoik
 from geoik import reference as ref
-from geoik.metrics import rotation_angle
+from geoik.metrics import rotation_angle, wrapped
 from helpers import ALL_ROBOTS, random_q
 
 ex, ey, ez = np.eye(3)
@@ -95,7 +95,7 @@ def test_fk_agrees_with_reference_on_non_symmetric_R():
 
 def test_ur_form_slides_origins_and_keeps_fk():
     kin = geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
-    robot = geoik.URRobot(kin)
+    robot = geoik.Robot(kin)
     assert np.abs(robot.kin.P[:, [1, 5]]).max() == 0
     q = random_q(np.random.default_rng(9), 100)
     R_a, p_a = geoik.fwdkin(kin, q)
@@ -109,20 +109,81 @@ def _ur5e_dh_kin():
     return geoik.dh_to_kin(UR5E_ALPHA, UR5E_A, UR5E_D)
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.01) @ H[:, 2]),
-     r"axes 2 and 3 are not parallel, \|h3 - h2\| = 0\.01"),
-    (lambda H, P: H.__setitem__((slice(None), 3), -H[:, 3]), "axis 4 is antiparallel to axis 2"),
-    (lambda H, P: P.__setitem__((slice(None), 1), P[:, 1] + 0.002 * ex),
-     "axes 1 and 2 do not intersect: they pass 0.002 m apart"),
-    (lambda H, P: P.__setitem__((slice(None), 5), P[:, 5] + 0.003 * ex),
-     "axes 5 and 6 do not intersect: they pass 0.003 m apart"),
-    (lambda H, P: H.__setitem__((slice(None), 0), H[:, 1]), "axes 1 and 2 are parallel"),
-])
-def test_not_ur_structure_is_named(change, message):
+def _changed(change):
     kin = _ur5e_dh_kin()
     H, P = kin.H.copy(), kin.P.copy()
     change(H, P)
-    with pytest.raises(ValueError, match=message):
-        geoik.URRobot(geoik.Kinematics(H, P, kin.R_6T))
+    return geoik.Kinematics(H, P, kin.R_6T)
+
+
+def _size(kin):
+    return np.linalg.norm(kin.P[:, 1:], axis=0).sum()
+
+
+@pytest.mark.parametrize("change, what, gap", [
+    (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.01) @ H[:, 2]),
+     "axes 2 and 3 parallel", lambda kin: np.sin(0.01)),
+    (lambda H, P: P.__setitem__((slice(None), 1), P[:, 1] + 0.002 * ex),
+     "axes 1 and 2 intersect", lambda kin: 0.002 / _size(kin)),
+    (lambda H, P: P.__setitem__((slice(None), 5), P[:, 5] + 0.003 * ex),
+     "axes 5 and 6 intersect", lambda kin: 0.003 / _size(kin)),
+])
+def test_structure_gaps_are_measured_and_solved(change, what, gap):
+    # Off the UR structure by a calibration's amount: classify names the condition and its
+    # gap; the arm is solved through the near-family path, exactly on its own model.
+    kin = _changed(change)
+    found = geoik.classify(kin)
+    gaps = {c.what: c.gap for c in found.fits[0].conditions}
+    np.testing.assert_allclose(gaps[what], gap(kin), rtol=1e-6)
+    assert found.family.name == "ur" and not found.exact
+    assert max(g for w, g in gaps.items() if w != what) <= 1e-14
+    robot = geoik.Robot(kin)
+    q = random_q(np.random.default_rng(10), 500)
+    R, p = robot.fk(q)
+    sol = robot.ik(R, p)
+    R_ik, p_ik = robot.fk(sol.q)
+    ok = ~sol.is_ls
+    assert np.abs(p_ik - p[:, None])[ok].max() <= 1e-12 * _size(kin)
+    # Measured: 98.6%, 100%, 100% of generating q found (the misses next to singularities,
+    # where the exact arm has solutions no nominal branch leads to: the every-6R issue).
+    hit = np.where(ok, np.abs(wrapped(sol.q - q[:, None])).max(-1), np.inf).min(-1) < 1e-7
+    assert hit.mean() >= 0.97
+
+
+@pytest.mark.parametrize("joint", [2, 3])
+def test_an_antiparallel_axis_is_a_joint_sign(joint):
+    # DH with alpha = pi between axes: the same arm with one joint counted the other way.
+    kin = _changed(lambda H, P: H.__setitem__((slice(None), joint), -H[:, joint]))
+    robot = geoik.Robot(kin)
+    assert robot.exact
+    q = random_q(np.random.default_rng(11), 200)
+    for x, y in zip(robot.fk(q), geoik.fwdkin(kin, q)):
+        np.testing.assert_allclose(x, y, atol=1e-14)
+    sol = robot.ik(*geoik.fwdkin(kin, q))
+    found = np.where(sol.is_ls, np.inf, np.abs(wrapped(sol.q - q[:, None])).max(-1)).min(-1)
+    assert (found < 1e-9).all()
+    # The same arm with the joint counted the usual way: the same solutions, that joint
+    # negated, with the same flags.
+    plain = geoik.Robot(_ur5e_dh_kin())
+    q_plain = q.copy()
+    q_plain[:, joint] *= -1
+    other = plain.ik(*plain.fk(q_plain))
+    np.testing.assert_array_equal(other.is_ls, sol.is_ls)
+    flipped = sol.q.copy()
+    flipped[..., joint] *= -1
+    np.testing.assert_allclose(wrapped(flipped - other.q), 0, atol=1e-9)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda H, P: H.__setitem__((slice(None), 0), H[:, 1]), r"ur: no \(largest gap: axes 1 and 2 intersect"),
+    (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.2) @ H[:, 2]),
+     r"ur: no \(largest gap: axes 2 and 3 parallel, 0.199 rad\)"),
+    # a3 = 0: axes 3 and 4 on one line, so joints 3 and 4 are one joint's worth of motion.
+    (lambda H, P: (P.__setitem__((slice(None), 4), P[:, 4] + P[:, 3]),
+                   P.__setitem__((slice(None), 3), 0 * P[:, 3])),
+     r"ur: no \(largest gap: axes 3 and 4 on different lines"),
+])
+def test_no_family_is_named(change, message):
+    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*" + message):
+        geoik.Robot(_changed(change))
 

@@ -57,12 +57,44 @@ def test_path_through_the_wrist_singularity_is_followed_and_reported():
     q_a[4], q_b[4] = 0.3, -0.3
     q_b[5] += 6.0  # joint 6 turns past +-pi: the trajectory must unwrap it
     t = np.linspace(0, 1, 301)[:, None]
-    q_path = q_a + t * (q_b - q_a)  # q5 crosses 0 between samples 150 and 151
+    q_path = q_a + t * (q_b - q_a)  # q5 = 0 (to rounding) at sample 150
     R, p = ROBOT.fk(q_path)
     res = ROBOT.ik_path(R, p, q_a)
-    np.testing.assert_allclose(res.q, q_path, atol=1e-7)
-    assert np.any(np.abs(res.singular - 150.5) <= 1)
+    # At sample 150 a whole family reaches the pose (q2 + q3 + q4 and q6 free up to their
+    # sum); the path takes the member nearest the previous sample, so it reaches the pose
+    # and moves no joint further than the generating path does. Everywhere else the
+    # generating q is the one solution near the previous one.
+    other = np.arange(len(t)) != 150
+    np.testing.assert_allclose(res.q[other], q_path[other], atol=1e-7)
+    R_ik, p_ik = ROBOT.fk(res.q)
+    assert np.abs(p_ik - p).max() < 1e-12 and rotation_angle(R_ik, R).max() < 1e-12
+    # The member nearest the previous sample is at most one generating step from it (both
+    # reach the pose), and the way back onto the line at most that again: 2 steps (L2).
+    generating_step = np.linalg.norm(np.diff(q_path, axis=0), axis=1).max()
+    assert np.linalg.norm(np.diff(res.q, axis=0), axis=1).max() <= 2 * generating_step
+    assert np.any(np.abs(res.singular - 150) <= 1)
     assert res.unreachable.size == 0
+
+
+@pytest.mark.parametrize("q5", [0.0, 1e-9])
+def test_path_starting_at_the_wrist_singularity_keeps_its_start(q5):
+    # A UR5e at q5 = 0 along a 5 cm line: the first sample is q_start itself, one of the
+    # family that reaches it (before: 1.2 rad away from it). Leaving the singularity along
+    # this line needs another member of that family (q4 and q6 1.2 rad away): the wrist
+    # turns there in the first step, and the path reports that step as singular.
+    q_start = np.array([0.2, -1.0, 1.2, 1.0, q5, -0.5])
+    T0 = transform(*ROBOT.fk(q_start))
+    T1 = T0.copy()
+    T1[:3, 3] += [0.03, -0.03, 0.0283]
+    P = paths.line(T0, T1, 100)
+    res = ROBOT.ik_path(P[:, :3, :3], P[:, :3, 3], q_start)
+    np.testing.assert_allclose(res.q[0], q_start, atol=1e-9)
+    assert not res.is_ls.any()
+    R_ik, p_ik = ROBOT.fk(res.q)
+    assert np.abs(p_ik - P[:, :3, 3]).max() < 1e-12
+    assert 0 in res.singular or 1 in res.singular
+    # 0.5 mm per sample: after the first step no joint moves a few hundredths of a radian.
+    assert np.abs(np.diff(res.q[1:], axis=0)).max() < 0.05
 
 
 def test_leaving_the_workspace_is_reported():

@@ -5,7 +5,6 @@ import pytest
 import yaml
 
 import geoik
-from geoik.calibrated import CalibratedURRobot
 from geoik.metrics import rotation_angle, wrapped
 from geoik.ros_kinematics import JOINTS, rpy
 from helpers import random_q
@@ -45,7 +44,7 @@ def test_rpy_is_urdfs_convention():
 def test_nominal_file_is_the_preset(tmp_path):
     path = kinematics_file(tmp_path / "ur5e.yaml", ALPHA, A, D)
     robot = geoik.load_calibration(path)
-    assert type(robot) is geoik.URRobot
+    assert robot.exact
     q = random_q(np.random.default_rng(70), 200)
     for base in ("ur", "ros"):
         loaded, preset = geoik.load_calibration(path, base=base), geoik.robot("ur5e", base=base)
@@ -70,6 +69,21 @@ def test_the_description_values_of_a_ur5e(tmp_path):
     # that times the arm's reach (< 1 m) in position.
     slip = 3 * (h - np.pi / 2)
     assert rotation_angle(R, R_0).max() <= slip * 1.01 and np.abs(p - p_0).max() <= slip
+    # Those 2e-10 rad tilt axis 2 from axis 1's normal and axis 6 from axis 5's, but every UR
+    # condition still holds (axes 2, 3, 4 parallel, 1-2 and 5-6 meet): the file's model is an
+    # exact UR-style arm whose wrist is 2e-10 rad from perpendicular, and its solutions at
+    # the wrist singularity (q5 = 0) must reproduce it (before: 3.3e-8 rad off).
+    robot = geoik.Robot(kin)
+    assert robot.family.name == "ur" and robot.exact
+    q0 = q.copy()
+    q0[:, 4] = 0.0
+    R0, p0 = robot.fk(q0[:50])
+    sol = robot.ik(R0, p0)
+    R_ik, p_ik = robot.fk(sol.q)
+    ok = ~sol.is_ls
+    assert ok.any(axis=1).all()
+    assert rotation_angle(R_ik, R0[:, None])[ok].max() <= 1e-12
+    assert np.abs(p_ik - p0[:, None])[ok].max() <= 1e-12
     flange = geoik.ros_kinematics(data, tool="flange")
     np.testing.assert_allclose(geoik.fwdkin(flange, q)[0],
                                R @ rpy(0, -np.pi / 2, -np.pi / 2), atol=1e-15)
@@ -81,15 +95,16 @@ def test_calibrated_file_round_trips(tmp_path):
     alpha[5], a[5] = 0.0, 0.0
     path = kinematics_file(tmp_path / "calibrated.yaml", alpha, a, d, theta)
     robot = geoik.load_calibration(path, name="my_ur5e")
-    assert isinstance(robot, CalibratedURRobot) and robot.name == "my_ur5e"
+    assert not robot.exact and robot.name == "my_ur5e"
     q = random_q(np.random.default_rng(72), 500)
-    for x, y in zip(robot.fk(q), geoik.URRobot.from_dh(alpha, a, d, theta).fk(q)):
+    for x, y in zip(robot.fk(q), geoik.Robot.from_dh(alpha, a, d, theta).fk(q)):
         np.testing.assert_allclose(x, y, atol=1e-14)
     R, p = robot.fk(q)
     sol = robot.ik(R, p)
     R_ik, p_ik = robot.fk(sol.q)
     exact = ~sol.is_ls
-    assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12
+    size = np.linalg.norm(robot.kin.P[:, 1:], axis=0).sum()  # tolerances relative to it
+    assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * size
     assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1e-12
     found = np.where(sol.is_ls, np.inf, np.abs(wrapped(sol.q - q[:, None])).max(-1)).min(-1)
     assert (found < 1e-7).mean() >= 0.99
@@ -121,7 +136,7 @@ def test_bad_frames_and_non_ur_files(tmp_path):
     alpha = ALPHA.copy()
     alpha[1] = np.deg2rad(10)
     bent = kinematics_file(tmp_path / "bent.yaml", alpha, A, D)
-    with pytest.raises(ValueError, match=r"not a nearly UR-style arm"):
+    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*axes 2 and 3 parallel"):
         geoik.load_calibration(bent)
     with pytest.raises(FileNotFoundError):
         geoik.load_calibration(tmp_path / "missing.yaml")

@@ -19,7 +19,7 @@ def poses(args, on_invalid, project_rotation):
     right, but a pose with a non-finite entry, a T whose last row is not [0, 0, 0, 1], or an R
     that is not a rotation is only marked invalid.
     """
-    if on_invalid not in ("raise", "nan"):  # also checked by URRobot.ik, for ur_ik's sake
+    if on_invalid not in ("raise", "nan"):  # also checked by Robot.ik
         raise ValueError(f"`on_invalid` must be 'raise' or 'nan', got {on_invalid!r}")
     strict = on_invalid == "raise"
     if len(args) == 1:
@@ -70,9 +70,9 @@ def threads(value):
     return int(value)
 
 
-def branch(value):
-    """branch= of ik: an int in [0, 8)."""
+def branch(value, count=8):
+    """branch= of ik: an int in [0, count)."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or \
-            not 0 <= value < 8:
-        raise ValueError(f"`branch` must be an integer in [0, 8) or None, got {value!r}")
+            not 0 <= value < count:
+        raise ValueError(f"`branch` must be an integer in [0, {count}) or None, got {value!r}")
     return int(value)

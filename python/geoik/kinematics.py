@@ -22,23 +22,35 @@ def rot_stack(k, theta):
 
 
 class Kinematics:
-    """Product-of-exponentials kinematics of a 6R arm, in the base frame at q = 0.
+    """Product-of-exponentials kinematics of an n-joint revolute arm (n = 6 or 7), in the
+    base frame at q = 0.
 
-    H (3, 6): unit joint axes h1..h6 as columns. P (3, 7): p_01, p_12, ..., p_56, p_6T as
+    H (3, n): unit joint axes h1..hn as columns. P (3, n + 1): p_01, p_12, ..., p_nT as
     columns (metres), p_{i,i+1} from joint origin i to joint origin i+1 (any point on each
-    axis). R_6T (3, 3): tool orientation relative to frame 6, identity by default.
+    axis). R_6T (3, 3): tool orientation relative to the last joint frame (R_7T for 7
+    joints; the 6R name is kept), identity by default.
     """
 
     def __init__(self, H, P, R_6T=None):
-        H = v.fixed(H, "H", (3, 6))
-        P = v.fixed(P, "P", (3, 7))
+        H = v.as_float_array(H, "H")
+        n = H.shape[1] if H.ndim == 2 and H.shape[1] in (6, 7) else 6
+        H = v.fixed(H, "H", (3, n))
+        P = v.fixed(P, "P", (3, n + 1))
         R_6T = np.eye(3) if R_6T is None else v.fixed(R_6T, "R_6T", (3, 3))
-        for i in range(6):
+        for i in range(n):
             v.unit(H[:, i], f"H[:, {i}]")
         v.rotations(R_6T[None], "R_6T")
         for a in (H, P, R_6T):
             a.setflags(write=False)
         self.H, self.P, self.R_6T = H, P, R_6T
+
+    @property
+    def dof(self):
+        """The number of joints, 6 or 7."""
+        return self.H.shape[1]
+
+    def __reduce__(self):  # pickles by its arrays (Dask ships robots to workers)
+        return Kinematics, (np.array(self.H), np.array(self.P), np.array(self.R_6T))
 
     def __repr__(self):
         np_repr = lambda a: np.array2string(a, precision=6, suppress_small=True, separator=", ")
@@ -58,12 +70,12 @@ def dh_to_kin(alpha, a, d, theta=None):
 
 
 def fwdkin(kin, q):
-    """Forward kinematics: (R_0T, p_0T) for q of shape (6,) or (..., 6).
+    """Forward kinematics: (R_0T, p_0T) for q of shape (n,) or (..., n), n = kin.dof.
 
-    R_0T = R_01 R_12 ... R_56 R_6T and p_0T = p_01 + R_01 p_12 + ... + R_06 p_6T, with
+    R_0T = R_01 R_12 ... R_{n-1,n} R_nT and p_0T = p_01 + R_01 p_12 + ... + R_0n p_nT, with
     R_{i-1,i} = R(h_i, q_i). Returns R (..., 3, 3) and p (..., 3).
     """
-    q, leading = v.stacked(q, "q", (6,))
+    q, leading = v.stacked(q, "q", (kin.dof,))
     R, p = _core.fwdkin(kin.H, kin.P, kin.R_6T, q)
     return R.reshape(leading + (3, 3)), p.reshape(leading + (3,))
 

@@ -27,12 +27,12 @@ def preset_limits(name):
     return limits
 
 
-def check(limits, name="limits"):
-    """limits as a (6, 2) float array, lower <= upper, no NaN; else ValueError."""
+def check(limits, name="limits", dof=6):
+    """limits as a (dof, 2) float array, lower <= upper, no NaN; else ValueError."""
     a = v.as_float_array(limits, name)
-    if a.shape != (6, 2):
-        raise ValueError(f"Expected `{name}` to have shape (6, 2) ([lower, upper] per joint), "
-                         f"got {a.shape}")
+    if a.shape != (dof, 2):
+        raise ValueError(f"Expected `{name}` to have shape ({dof}, 2) ([lower, upper] per "
+                         f"joint), got {a.shape}")
     if np.isnan(a).any():
         raise ValueError(f"`{name}` must not contain NaN")
     bad = np.nonzero(a[:, 0] > a[:, 1])[0]
@@ -105,10 +105,10 @@ def distance(dq, metric="l2", weights=None):
     return m.max(axis=-1)
 
 
-def check_weights(weights):
+def check_weights(weights, dof=6):
     if weights is None:
         return None
-    w = v.fixed(weights, "weights", (6,))
+    w = v.fixed(weights, "weights", (dof,))
     if np.any(w < 0):
         raise ValueError(f"`weights` must be >= 0, got {w}")
     return w

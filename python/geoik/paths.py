@@ -76,25 +76,27 @@ def follow(robot, R, p, q_start, tol=1e-6):
     sol = robot.ik(R, p)
     if sol.q.ndim != 3:
         raise ValueError("`R` and `p` must be stacks (N, 3, 3) and (N, 3) for a path")
-    q_prev = v.fixed(q_start, "q_start", (6,))
-    # A calibrated arm also continues from the previous solution (refined on its exact
-    # model): near its singularities it has solutions no nominal branch leads to.
-    refine_from = getattr(robot, "refine_from", None)
+    dof = robot.dof
+    q_prev = v.fixed(q_start, "q_start", (dof,))
+    # Each pose also continues from the previous joint vector, refined on the exact model:
+    # at a wrist singularity a whole family reaches the pose and the branch's member may be
+    # far from the path's, and a near-family arm has solutions no nominal branch leads to.
+    refine_from = robot.refine_from
     n = len(sol.q)
-    q = np.empty((n, 6))
+    q = np.empty((n, dof))
     branch = np.empty(n, dtype=int)
     is_ls = sol.is_ls.copy()
     for i in range(n):
         # Each candidate shifted joint by joint towards q_prev, then the nearest one.
         cand = q_prev + wrapped(sol.q[i] - q_prev)
         step = np.linalg.norm(cand - q_prev, axis=1)
+        step[np.isnan(step)] = np.inf  # rows that hold no solution
         b = int(np.argmin(step))
-        if refine_from is not None:
-            q_c, ok = refine_from(R[i], p[i], q_prev)
-            q_c = q_prev + wrapped(q_c - q_prev)
-            if ok and np.linalg.norm(q_c - q_prev) < step[b]:
-                b = int(np.argmin(np.linalg.norm(cand - q_c, axis=1)))
-                cand[b], is_ls[i, b] = q_c, False
+        q_c, ok = refine_from(R[i], p[i], q_prev)
+        q_c = q_prev + wrapped(q_c - q_prev)
+        if ok and np.linalg.norm(q_c - q_prev) < step[b]:
+            b = int(np.nanargmin(np.linalg.norm(cand - q_c, axis=1)))
+            cand[b], is_ls[i, b] = q_c, False
         q[i], branch[i], q_prev = cand[b], b, cand[b]
     is_ls = is_ls[np.arange(n), branch]
     s = robot.singularities(q, tol)
@@ -108,7 +110,8 @@ def follow(robot, R, p, q_start, tol=1e-6):
 def _sign_changes(robot, q):
     """(N - 1,) bool: between poses i - 1 and i a singular measure changes sign: the path
     passed through that singularity without landing on it."""
-    from .jacobian import singular_measures
     change = lambda m: np.sign(m[1:]) * np.sign(m[:-1]) < 0
-    wrist, elbow, shoulder = singular_measures(robot.kin, q)
-    return change(wrist) | change(elbow) | change(shoulder)
+    out = np.zeros(len(q) - 1, dtype=bool)
+    for m in robot.singular_measures(q):
+        out |= change(m)
+    return out

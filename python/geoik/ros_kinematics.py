@@ -13,7 +13,7 @@ and the description's tool0 coincides with wrist_3_link.
 
 import numpy as np
 
-from .calibrated import robot_from_kinematics
+from .robot import Robot
 from .kinematics import Kinematics
 
 JOINTS = ("shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3")
@@ -83,10 +83,10 @@ def ros_kinematics(data, base="ur", tool="tool0"):
 
 
 def load_calibration(path, base="ur", tool="tool0", name=None, limits=None):
-    """The robot of a ROS kinematics file (read with PyYAML): URRobot when the file is
-    exactly UR-structured (a nominal description), CalibratedURRobot when nearly (a robot's
-    own calibration: analytic start, refinement on the exact model). base, tool: the frames
-    of fk and ik (see ros_kinematics); limits as for URRobot (default +-2pi)."""
+    """The Robot of a ROS kinematics file (read with PyYAML): solved exactly when the file is
+    UR-structured to rounding, through the near-family path when nearly (a robot's own
+    calibration, or a nominal file whose pi/2 is written 1.570796327). base, tool: the
+    frames of fk and ik (see ros_kinematics); limits as for Robot (default +-2pi)."""
     try:
         import yaml
     except ImportError as e:  # pragma: no cover - the `ros` extra installs it
@@ -94,4 +94,4 @@ def load_calibration(path, base="ur", tool="tool0", name=None, limits=None):
                           "'geoik[ros]' (or pyyaml)") from e
     with open(path, encoding="utf-8") as f:
         data = yaml.safe_load(f)
-    return robot_from_kinematics(ros_kinematics(data, base, tool), name=name, limits=limits)
+    return Robot(ros_kinematics(data, base, tool), limits=limits, name=name)
