@@ -1,9 +1,15 @@
 """Joint limits and the 2pi variants of IK solutions: which shifts q + 2 pi k stay within the
 limits, every variant of a solution, and the variant nearest a seed.
 
-Limits are a (6, 2) array of [lower, upper] in rad; an infinite pair marks a continuous joint.
-A revolute joint's angle q reaches the same pose as q + 2 pi k for every integer k, so a
-solution in [-pi, pi] stands for every shift of each joint that stays within the limits.
+Limits are a (6, 2) array of [lower, upper] in rad (all_variants takes (dof, 2)). A revolute
+joint's angle q reaches the same pose as q + 2 pi k for every integer k, so a solution in
+[-pi, pi] stands for every shift of each joint that stays within the limits.
+
+An infinite bound: [-inf, inf] marks a continuous joint, and [-inf, u] or [l, inf] a joint
+bounded on one side. Such a joint would have infinitely many variants, so it contributes one
+value to all_variants: the solution's angle wrapped to [-pi, pi] when that is within the limits,
+else the angle within them nearest it (the one next to the finite bound). ik_closest shifts
+such a joint toward the seed as any other (nearest).
 """
 
 import numpy as np
@@ -12,6 +18,8 @@ from . import _validate as v
 
 TWO_PI = 2 * np.pi
 METRICS = ("l1", "l2", "linf")
+SAME_TOL = 1e-12          # rad: solutions this close modulo 2pi on every joint are one
+MAX_VARIANTS = 1_000_000  # rows all_variants builds at most (48 MB of float64 for 6 joints)
 
 # The ROS description's limits (ur_description): +-2pi, the elbow +-pi; joint 6 of the UR3
 # and UR3e is continuous.
@@ -27,18 +35,25 @@ def preset_limits(name):
     return limits
 
 
-def check(limits, name="limits"):
-    """limits as a (6, 2) float array, lower <= upper, no NaN; else ValueError."""
+def check(limits, name="limits", dof=6):
+    """limits as a (dof, 2) float array, lower <= upper, no NaN, some finite angle within
+    each joint's (lower < inf, upper > -inf); else ValueError."""
     a = v.as_float_array(limits, name)
-    if a.shape != (6, 2):
-        raise ValueError(f"Expected `{name}` to have shape (6, 2) ([lower, upper] per joint), "
-                         f"got {a.shape}")
+    if a.shape != (dof, 2):
+        raise ValueError(f"Expected `{name}` to have shape ({dof}, 2) ([lower, upper] per "
+                         f"joint), got {a.shape}")
     if np.isnan(a).any():
         raise ValueError(f"`{name}` must not contain NaN")
     bad = np.nonzero(a[:, 0] > a[:, 1])[0]
     if bad.size:
         j = int(bad[0])
         raise ValueError(f"`{name}` of joint {j + 1}: lower {a[j, 0]:g} > upper {a[j, 1]:g}")
+    # [inf, inf] or [-inf, -inf] passes lower <= upper but holds no angle at all.
+    bad = np.nonzero((a[:, 0] == np.inf) | (a[:, 1] == -np.inf))[0]
+    if bad.size:
+        j = int(bad[0])
+        raise ValueError(f"`{name}` of joint {j + 1}: [{a[j, 0]:g}, {a[j, 1]:g}] holds no "
+                         f"finite angle")
     return a
 
 
@@ -59,19 +74,85 @@ def within(q, limits):
 
 
 def variants(q, limits):
-    """Every q + 2 pi k (k per joint) within the limits, for one q (6,): (M, 6), M = 0 when a
-    joint has no shift that fits. A continuous joint keeps the given value."""
-    k_lo, k_hi = shift_range(q, limits)
-    if np.any(k_lo > k_hi):
-        return np.zeros((0, 6))
-    per_joint = []
-    for j in range(6):
-        if np.isinf(limits[j]).all():
-            per_joint.append(np.array([q[j]]))
-        else:
-            per_joint.append(q[j] + TWO_PI * np.arange(k_lo[j], k_hi[j] + 1))
-    grids = np.meshgrid(*per_joint, indexing="ij")
-    return np.stack([g.ravel() for g in grids], axis=-1)
+    """Every q + 2 pi k (k per joint) within the limits, for one q (dof,): (M, dof), M = 0
+    when a joint has no shift that fits. A joint with an infinite bound gives one value (see
+    the module docstring); ValueError beyond MAX_VARIANTS rows."""
+    q = np.asarray(q, dtype=float)
+    return all_variants(q[None], [False], [0], limits)[0]
+
+
+def all_variants(Q, is_ls, branch, limits):
+    """Every 2pi variant within the limits of the solutions Q (B, dof) of one pose, each
+    listed once: (rows (K, dof), flags (K,) bool, branches (K,) int), the flag and branch of
+    the solution each row came from, ordered by solution, then by variant (the first joint's
+    shift varying slowest).
+
+    Solutions equal modulo 2pi on every joint (within SAME_TOL rad) have the same variants:
+    the first exact one of them is kept, else the first. Those kept cannot share a variant,
+    so each one's variants are the product of its joints' admissible shifts, with no
+    comparison of rows. A joint with an infinite bound contributes one value: the angle
+    wrapped to [-pi, pi] if within the limits, else the angle within them nearest it.
+    More than MAX_VARIANTS rows is a ValueError, raised before any row is built.
+    """
+    Q = v.as_float_array(Q, "Q")
+    if Q.ndim != 2:
+        raise ValueError(f"Expected `Q` to have shape (B, dof), got {Q.shape}")
+    v.check_finite(Q, "Q")
+    limits = check(limits, dof=Q.shape[1])
+    is_ls, branch = np.asarray(is_ls, dtype=bool), np.asarray(branch, dtype=int)
+    if is_ls.shape != (len(Q),) or branch.shape != (len(Q),):
+        raise ValueError(f"Expected `is_ls` and `branch` to have shape ({len(Q)},), got "
+                         f"{is_ls.shape} and {branch.shape}")
+    keep = _distinct(Q, is_ls)
+    Q, is_ls, branch = Q[keep], is_ls[keep], branch[keep]
+
+    unbounded = np.isinf(limits).any(axis=1)
+    Q = np.where(unbounded, _wrap(Q), Q)
+    k_lo, k_hi = shift_range(Q, limits)
+    # The one shift of an unbounded joint: 0 if the wrapped angle fits, else the nearest.
+    k0 = np.clip(0.0, k_lo, k_hi)
+    k_lo, k_hi = np.where(unbounded, k0, k_lo), np.where(unbounded, k0, k_hi)
+
+    per_joint = np.maximum(k_hi - k_lo + 1, 0)        # float: no overflow for huge limits
+    counts = per_joint.prod(axis=1)
+    total = counts.sum()
+    if total > MAX_VARIANTS:
+        raise ValueError(_too_many(total, len(Q), per_joint, limits))
+    counts = counts.astype(int)
+
+    rows = [np.zeros((0, Q.shape[1]))]
+    for q, lo, hi, n in zip(Q, k_lo, k_hi, counts):
+        if n:
+            axes = [q[j] + TWO_PI * np.arange(lo[j], hi[j] + 1) for j in range(len(q))]
+            rows.append(np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(n, -1))
+    return np.concatenate(rows), np.repeat(is_ls, counts), np.repeat(branch, counts)
+
+
+def _wrap(q):
+    """q shifted by a multiple of 2pi into [-pi, pi]; q already there is left as it is."""
+    return q - TWO_PI * np.round(q / TWO_PI)
+
+
+def _distinct(Q, is_ls):
+    """Indices, in order, of the rows of Q (B, dof) to keep: of rows equal modulo 2pi on every
+    joint (within SAME_TOL), the first exact one, else the first. B is at most 16: the
+    (B, B) comparison is cheap."""
+    same = np.abs(_wrap(Q[:, None] - Q[None])).max(axis=-1, initial=0.0) <= SAME_TOL
+    kept = []
+    for i in sorted(range(len(Q)), key=lambda i: (is_ls[i], i)):  # exact ones first
+        if not any(same[i, j] for j in kept):
+            kept.append(i)
+    return sorted(kept)
+
+
+def _too_many(total, n_solutions, per_joint, limits):
+    """The cap's message: the count, the cap, and the joints whose limits allow several
+    shifts (the ones to narrow)."""
+    wide = [f"joint {j + 1} [{limits[j, 0]:.4g}, {limits[j, 1]:.4g}] ({per_joint[:, j].max():.0f} "
+            f"shifts)" for j in range(limits.shape[0]) if per_joint[:, j].max() > 1]
+    return (f"The limits allow {total:,.0f} 2pi variants of {n_solutions} solutions, more "
+            f"than geoik.limits.MAX_VARIANTS = {MAX_VARIANTS:,}; narrow the limits of "
+            f"{', '.join(wide)}")
 
 
 def nearest(Q, seed, limits):

@@ -221,17 +221,8 @@ class URRobot:
 
     def _variants(self, Q, is_ls, branch):
         """IKAll of solutions Q (M, 6) with their flags and branches: every 2pi variant
-        within the limits, each listed once."""
-        rows, flags, branches = np.zeros((0, 6)), [], []
-        for q_b, ls, b in zip(Q, is_ls, branch):
-            # One solution's variants differ by 2pi; only another's can repeat them.
-            v = lim.variants(q_b, self.limits)
-            if len(rows):
-                v = v[np.abs(v[:, None] - rows[None]).max(-1).min(-1) > 1e-12]
-            rows = np.concatenate([rows, v])
-            flags += [ls] * len(v)
-            branches += [b] * len(v)
-        return IKAll(rows, np.array(flags, dtype=bool), np.array(branches, dtype=int))
+        within the limits, each listed once (limits.all_variants)."""
+        return IKAll(*lim.all_variants(Q, is_ls, branch, self.limits))
 
     def ik_closest(self, *pose, q_seed, metric="l2", weights=None):
         """The solution within self.limits nearest q_seed, for one pose or a stack.
