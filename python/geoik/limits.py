@@ -58,9 +58,9 @@ def check(limits, name="limits", dof=6):
 
 
 def shift_range(q, limits):
-    """Integers k_lo <= k <= k_hi with q + 2 pi k within the limits, per joint: q (..., 6) ->
-    (k_lo, k_hi), each (..., 6); k_lo > k_hi where no shift fits; +-inf for a continuous
-    joint. A margin of 1e-12 rad keeps a limit hit by rounding."""
+    """Integers k_lo <= k <= k_hi with q + 2 pi k within the limits, per joint: q (..., dof)
+    -> (k_lo, k_hi), each (..., dof); k_lo > k_hi where no shift fits; -inf or inf on the
+    side of an infinite bound. A margin of 1e-12 rad keeps a limit hit by rounding."""
     lo, hi = limits[:, 0], limits[:, 1]
     with np.errstate(invalid="ignore"):  # inf - inf does not occur: q is finite
         k_lo = np.ceil((lo - q) / TWO_PI - 1e-12)
