@@ -6,7 +6,8 @@ import yaml
 
 import geoik
 from geoik.metrics import rotation_angle, wrapped
-from geoik.ros_kinematics import JOINTS, rpy
+from geoik.poses import rpy
+from geoik.ros_kinematics import JOINTS
 from helpers import random_q
 from test_calibrated import ALPHA, A, D, calibration
 

@@ -9,7 +9,7 @@ import urchin
 
 import geoik
 from geoik.kinematics import rot_stack
-from geoik.ros_kinematics import rpy
+from geoik.poses import rpy
 from geoik.urdf import URDFChain, load_chain
 
 DATA = pathlib.Path(__file__).parent / "data" / "urdf"

@@ -19,6 +19,7 @@ from .jacobian import jacobian
 from .kinematics import Kinematics, dh_to_kin, fwdkin
 from .metrics import wrapped
 from .results import IKAll, IKChoice, IKSolution, IKSolutions
+from .urdf import load_chain
 
 REFINE_TOL = 1e-12      # near-family answers: rad, and position relative to the arm's size
 MAX_ITERATIONS = 50     # Levenberg-Marquardt evaluations per branch
@@ -57,7 +58,8 @@ class Robot:
     slid along their axes into the family's form, which changes nothing else);
     robot.nominal: the exactly structured model the closed form solves (kin itself for an
     exact arm); robot.family: the Family; robot.exact: True for an exact arm.
-    limits: (dof, 2) [lower, upper] per joint, rad (+-inf: continuous); default +-2pi. ik
+    limits: (dof, 2) [lower, upper] per joint, rad (an infinite bound: unbounded that way);
+    default +-2pi. ik
     ignores them (its angles are in [-pi, pi]); ik_all and ik_closest honour them.
     """
 
@@ -115,6 +117,17 @@ class Robot:
 
     def __reduce__(self):  # pickles by its kinematics, limits and name
         return Robot, (self.kin, self.limits, self.name)
+
+    @staticmethod
+    def from_urdf(source, base_link=None, tip_link=None, name=None):
+        """The arm of a URDF (a path, or the XML as a string): the serial chain from
+        base_link to tip_link (defaults: the root, and the single leaf or tool0; see
+        geoik.urdf), its joint limits read, classified and solved. Xacro files must be
+        expanded with xacro first; prismatic joints, mimic joints and arms no family covers
+        are refused with a ValueError naming what is wrong."""
+        chain = load_chain(source, base_link, tip_link)
+        return Robot(Kinematics(chain.H, chain.P, chain.R_nT), limits=chain.limits,
+                     name=name or chain.name)
 
     @staticmethod
     def from_dh(alpha, a, d, theta=None, name=None, limits=None):
@@ -262,8 +275,9 @@ class Robot:
 
     def ik_all(self, *pose, least_squares=False):
         """Every solution of one pose (R, p) or T within self.limits, each joint's 2pi
-        variants included (up to 8 x 2^5 on a UR with the ROS limits), without enumerating
-        what the limits exclude. Exact solutions only unless least_squares. Solutions that
+        variants included (up to 8 x 2^5 on a UR with the ROS limits; a joint with an
+        infinite bound contributes one value, and more than limits.MAX_VARIANTS rows is a
+        ValueError), without enumerating what the limits exclude. Exact solutions only unless least_squares. Solutions that
         coincide (merged branches at a singular pose) are listed once. On a near-family UR
         arm the exact solutions that exist only next to the wrist singularity are searched
         for too (ur_family.near_starts: each nominal wrist family started at 16 points and
@@ -288,17 +302,8 @@ class Robot:
 
     def _variants(self, Q, is_ls, branch):
         """IKAll of solutions Q (K, dof) with their flags and branches: every 2pi variant
-        within the limits, each listed once."""
-        rows, flags, branches = np.zeros((0, self.dof)), [], []
-        for q_b, ls, b in zip(Q, is_ls, branch):
-            # One solution's variants differ by 2pi; only another's can repeat them.
-            var = lim.variants(q_b, self.limits)
-            if len(rows):
-                var = var[np.abs(var[:, None] - rows[None]).max(-1).min(-1) > 1e-12]
-            rows = np.concatenate([rows, var])
-            flags += [ls] * len(var)
-            branches += [b] * len(var)
-        return IKAll(rows, np.array(flags, dtype=bool), np.array(branches, dtype=int))
+        within the limits, each listed once (limits.all_variants)."""
+        return IKAll(*lim.all_variants(Q, is_ls, branch, self.limits))
 
     def ik_closest(self, *pose, q_seed, metric="l2", weights=None):
         """The solution within self.limits nearest q_seed, for one pose or a stack.

@@ -15,6 +15,7 @@ import numpy as np
 
 from .robot import Robot
 from .kinematics import Kinematics
+from .poses import rpy
 
 JOINTS = ("shoulder", "upper_arm", "forearm", "wrist_1", "wrist_2", "wrist_3")
 KEYS = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -24,15 +25,6 @@ KEYS = ("x", "y", "z", "roll", "pitch", "yaw")
 # x out of the flange).
 BASES = ("ur", "ros")
 TOOLS = ("tool0", "flange")
-
-
-def rpy(roll, pitch, yaw):
-    """URDF's fixed-axis rotation Rz(yaw) Ry(pitch) Rx(roll)."""
-    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
-                              np.cos(yaw), np.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
 
 
 def _joint_origins(data):

@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .ros_kinematics import rpy
+from .poses import rpy
 
 MOVING = ("revolute", "continuous")
 UNSUPPORTED = ("prismatic", "planar", "floating")

@@ -428,7 +428,10 @@ struct URFamily {
                                                       : double(axis_distance(kin, i, j)) / size;
     };
     const auto apart = [&](int i, int j) {  // two parallel axes on one line: joints redundant
-      return double(axis_distance(kin, i, j)) / size <= 1e-9 ? 1.0 : 0.0;
+      return axis_angle_sin(kin, i, j) <= T(near_gap) &&
+                     double(axis_distance(kin, i, j)) / size <= 1e-9
+                 ? 1.0
+                 : 0.0;
     };
     return {{{"axes 2 and 3 parallel", parallel(1, 2), true},
              {"axes 2 and 4 parallel", parallel(1, 3), true},
