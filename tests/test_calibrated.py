@@ -7,7 +7,8 @@ import pytest
 
 import geoik
 from geoik import limits as lim
-from geoik import paths, posesets
+from geoik import paths
+from geoik.evaluation import posesets
 from geoik.calibrated import SAME_TOL, CalibratedURRobot, nominal_dh, perturbed_dh
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import geoik
-from geoik import cli, microbench, peers, posesets
+from geoik.evaluation import cli, microbench, peers, posesets
 from helpers import ALL_ROBOTS
 
 

@@ -116,7 +116,7 @@ def test_bad_limits_and_seeds(call, message):
 def test_ik_closest_at_the_wrist_singularity_finds_the_seed_configuration():
     # q5 = 0 or pi: a family of solutions; ik returns one member, ik_closest the one aimed
     # at the seed (measured: median distance 1.8 rad, max 4.2, to the generating q without it).
-    from geoik import posesets
+    from geoik.evaluation import posesets
     robot = geoik.robot("ur5e")
     rng = np.random.default_rng(34)
     s = posesets.wrist(robot, 100, rng)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import geoik
-from geoik import posesets
+from geoik.evaluation import posesets
 from helpers import ALL_ROBOTS, random_q
 
 

@@ -103,7 +103,7 @@ def test_folds_keep_their_exact_double_root(name):
     # all within 1e-13 to 1e-12 m). One pose in these 440,000 keeps only flagged solutions
     # (ur3e, best 3e-12 m): it is also 4e-12 m from the shoulder fold, where q1 is sqrt-
     # sensitive (error 4e-11 rad) and passes the error on to q3's fold.
-    from geoik import posesets
+    from geoik.evaluation import posesets
     from geoik.metrics import pose_errors
     robot = geoik.robot(name)
     rng = np.random.default_rng(11)

@@ -137,6 +137,5 @@ def test_the_library_never_prints(capfd):
     out, err = capfd.readouterr()
     assert out == "" and err == ""
     import pathlib
-    for path in pathlib.Path(geoik.__file__).parent.glob("*.py"):
-        if path.name != "cli.py":  # the command line prints by design
-            assert "print(" not in path.read_text(), path.name
+    for path in pathlib.Path(geoik.__file__).parent.glob("*.py"):  # evaluation/ may print
+        assert "print(" not in path.read_text(), path.name

@@ -1,21 +1,22 @@
 """The evaluation's calibrated-arm part: a preset's DH perturbed as factory calibrations are
-(calibrated.perturbed_dh), solved by geoik on its exact kinematics, beside what an analytic
+(geoik.calibrated.perturbed_dh), solved by geoik on its exact kinematics, beside what an analytic
 solver on the nominal model delivers there and what a numerical solver (Levenberg-Marquardt
 from a random start, one solution a call) costs.
 
-Rules as in evaluate.py; "found": the generating q is among the solutions not flagged
-(wrapped difference below SUCCESS_TOL in every joint).
+Rules as in evaluate.py, tolerances from rules.py; "found": the generating q is among the
+solutions not flagged (wrapped difference below SUCCESS_TOL in every joint).
 """
 
 import time
 
 import numpy as np
 
-from . import metrics, posesets
-from .calibrated import perturbed_dh
-from .evaluate import SUCCESS_TOL, VALID_TOL, _summary
-from .metrics import wrapped
-from .ur_robot import URRobot
+from .. import metrics
+from ..calibrated import perturbed_dh
+from ..metrics import wrapped
+from ..ur_robot import URRobot
+from . import posesets
+from .rules import SUCCESS_TOL, VALID_TOL, summary
 
 CALIBRATIONS = 3
 WRIST_IK_ALL = 100  # wrist-singular poses per calibration also solved by ik_all (~8 ms each)
@@ -83,8 +84,8 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
         return {"poses": int(sum(len(r["found"]) for r in rows)),
                 "found": float(cat("found").mean()),
                 "solutions_per_pose": float(cat("solutions").mean()),
-                "position": _summary(cat("position")),
-                "orientation": _summary(cat("orientation")),
+                "position": summary(cat("position")),
+                "orientation": summary(cat("orientation")),
                 "wrong": int(sum(r["wrong"] for r in rows)),
                 "nan": int(sum(r["nan"] for r in rows)),
                 "iterations_mean": float(cat("iterations").mean()),
@@ -96,8 +97,8 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
         "robot": name, "calibrations": CALIBRATIONS,
         "perturbation": {"alpha_deg": 0.2, "length_m": 2e-3, "theta_deg": 0.1},
         "geoik": {**merged(parts), "python_ns_per_pose": float(np.median(seconds) * 1e9)},
-        "nominal_analytic": {"position": _summary(np.concatenate(nominal_pos)),
-                             "orientation": _summary(np.concatenate(nominal_ori))},
+        "nominal_analytic": {"position": summary(np.concatenate(nominal_pos)),
+                             "orientation": summary(np.concatenate(nominal_ori))},
         "sets": {k: merged(v) for k, v in sets.items()},
         "lm_random_start": {"converged": float(np.mean(lm["converged"])),
                             "python_ns_per_call": float(np.median(lm["seconds"]) * 1e9)},

@@ -9,7 +9,8 @@ import argparse
 import sys
 import time
 
-from .presets import robots
+from ..presets import robots
+from . import evaluate, report
 
 
 class Progress:
@@ -64,7 +65,6 @@ def main(argv=None):
     e.add_argument("--bench-min-time", type=_seconds, default=0.2, metavar="SECONDS")
     args = parser.parse_args(argv)
 
-    from . import evaluate, report  # after parsing, so --help stays fast
     progress = Progress()
     results, raw = evaluate.evaluate(args.robot, args.n, args.seed, args.bench,
                                      args.bench_repetitions, args.bench_min_time, progress)

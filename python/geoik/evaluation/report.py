@@ -116,7 +116,7 @@ def markdown(res, plots=()):
 
 
 def _calibrated(c):
-    """The calibrated-arm section (evaluate_calibrated.calibrated)."""
+    """The calibrated-arm section (calibrated.calibrated)."""
     pert = c["perturbation"]
     g, nom, lm = c["geoik"], c["nominal_analytic"], c["lm_random_start"]
     out = ["", f"## Calibrated arm ({c['robot']} DH perturbed: {pert['alpha_deg']} deg in "
@@ -158,7 +158,7 @@ def _log_errors(x):
 
 
 def plot_accuracy(raw, path):
-    import matplotlib
+    import matplotlib  # optional (geoik[report]): only --out draws
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), sharey=False)
@@ -182,7 +182,7 @@ def plot_accuracy(raw, path):
 
 
 def plot_timing(res, path):
-    import matplotlib
+    import matplotlib  # optional (geoik[report]): only --out draws
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     labels, values = [], []
@@ -216,7 +216,7 @@ def plot_timing(res, path):
 def plot_path(path, path_png):
     """The joints of all 8 branches along a straight Cartesian line (the seed's figure);
     least-squares stretches dotted."""
-    import matplotlib
+    import matplotlib  # optional (geoik[report]): only --out draws
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)

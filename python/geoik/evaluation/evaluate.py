@@ -11,6 +11,7 @@ Rules (the same for every solver, all measured with geoik's forward kinematics):
 - Valid: a solution reproduces the pose within VALID_TOL (m and rad). Exact but flagged
   least-squares: flagged, yet within EXACT_TOL. Wrong: claims exact, but misses by more than
   VALID_TOL. NaN: a returned solution with a non-finite angle.
+The tolerances are in rules.py, which the calibrated-arm part (calibrated.py) shares.
 """
 
 import os
@@ -19,12 +20,13 @@ import time
 
 import numpy as np
 
-from . import metrics, microbench, peers, posesets, reference
-from .presets import robot as preset, robots
-
-SUCCESS_TOL = 1e-6
-VALID_TOL = 1e-6
-EXACT_TOL = 1e-12
+from .. import __version__, metrics, reference
+from ..paths import line
+from ..poses import transform
+from ..presets import robot as preset, robots
+from . import microbench, peers, posesets
+from .calibrated import calibrated
+from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
 
 SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position (mm)
     ([0, 0, 0, 0, 0, 0], [-817.2, -232.9, 62.8]),
@@ -60,20 +62,10 @@ class Solver:
 
 def solvers(robot):
     """geoik and every importable peer, bound to robot; and {peer: why it is missing}."""
-    from . import __version__
     found, missing = peers.available(robot)
     out = [Solver("geoik", __version__, solve_one=robot.ik, solve_stack=robot.ik)]
     out += [Solver(p.name, p.version, solve_one=p.ik) for p in found]
     return out, found, missing
-
-
-def _summary(x):
-    x = np.asarray(x, dtype=float)
-    x = x[np.isfinite(x)]
-    if x.size == 0:
-        return {"min": None, "median": None, "p95": None, "max": None}
-    return {"min": float(x.min()), "median": float(np.median(x)),
-            "p95": float(np.percentile(x, 95)), "max": float(x.max())}
 
 
 def _errors(robot, R, p, Q, returned):
@@ -95,9 +87,9 @@ def accuracy(robot, solver, q):
         "poses": int(len(q)),
         "success": float(np.mean(joint < SUCCESS_TOL)),
         "solutions_per_pose": float(returned.sum() / len(q)),
-        "joint": _summary(joint),
-        "position": _summary(raw["position"]),
-        "orientation": _summary(raw["orientation"]),
+        "joint": summary(joint),
+        "position": summary(raw["position"]),
+        "orientation": summary(raw["orientation"]),
         "wrong": int(np.sum(claims & (err > VALID_TOL))),
         "nan": int(np.sum(returned & ~finite)),
     }, raw
@@ -124,7 +116,7 @@ def boundary(robot, solver, s):
         ratio = best[np.isfinite(best)] / s.gap
         out["gap"] = s.gap
         out["kept_orientation"] = int(np.isfinite(best).sum())
-        out["best_over_gap"] = _summary(ratio)
+        out["best_over_gap"] = summary(ratio)
     return out
 
 
@@ -169,8 +161,6 @@ PATH_ENDS = (np.array([0.2, -1.0, 1.4, -0.4, 1.2, 0.3]), np.array([1.6, -1.8, 0.
 def straight_line_path(robot, n=300):
     """All 8 solutions along the straight line between the poses of PATH_ENDS: s (n,), the
     joints of each branch unwrapped along the path (n, 8, 6), their flags (n, 8)."""
-    from .paths import line
-    from .poses import transform
     T0, T1 = (transform(*robot.fk(q)) for q in PATH_ENDS)
     P = line(T0, T1, n)
     Q, is_ls = robot.ik(P[:, :3, :3], P[:, :3, 3])
@@ -237,7 +227,6 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
                                            for s in solver_list}
 
     stage("calibrated arm")
-    from .evaluate_calibrated import calibrated  # it takes this module's rules
     results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
                                        seed=seed + 3)
 

@@ -24,7 +24,7 @@ import importlib.metadata
 
 import numpy as np
 
-from .poses import transform
+from ..poses import transform
 
 
 class Peer:
@@ -61,6 +61,7 @@ class EAIK(Peer):
 
     def __init__(self, robot):
         super().__init__(robot)
+        # optional package (geoik[compare]): imported only when this peer is used
         from eaik.IK_HP import HPRobot
         self._robot = HPRobot(robot.kin.H.T, robot.kin.P.T)
 
@@ -82,6 +83,7 @@ class IKGeo(Peer):
 
     def __init__(self, robot):
         super().__init__(robot)
+        # optional package (geoik[compare]): imported only when this peer is used
         import ik_geo
         self._robot = ik_geo.Robot.three_parallel_two_intersecting(robot.kin.H.T, robot.kin.P.T)
 
@@ -100,6 +102,7 @@ class URAnalyticIK(Peer):
 
     def __init__(self, robot):
         super().__init__(robot)
+        # optional package (geoik[compare]): imported only when this peer is used
         import ur_analytic_ik
         model = getattr(ur_analytic_ik, robot.name or "", None)
         if model is None:

@@ -15,8 +15,8 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
-from .kinematics import rot_stack
-from .subproblems import sp1, sp4
+from ..kinematics import rot_stack
+from ..subproblems import sp1, sp4
 
 
 class PoseSet(NamedTuple):

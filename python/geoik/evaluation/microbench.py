@@ -16,7 +16,7 @@ def find(path=None):
     candidates = [path] if path else []
     if os.environ.get("GEOIK_BENCH"):
         candidates.append(os.environ["GEOIK_BENCH"])
-    roots = [Path.cwd(), Path(__file__).resolve().parents[2]]
+    roots = [Path.cwd(), Path(__file__).resolve().parents[3]]
     candidates += [str(root / rel) for root in roots for rel in DEFAULT_PATHS]
     for c in candidates:
         if c and os.path.isfile(c) and os.access(c, os.X_OK):
