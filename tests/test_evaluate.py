@@ -69,6 +69,25 @@ def test_every_peer_is_installed_and_maps_exactly():
             assert Q.shape[1] == 6 and len(Q) >= 1
 
 
+def test_the_timed_native_calls_answer_as_the_judged_adapters():
+    # Timing calls peer.native on peer.inputs(), prepared beforehand; judging goes through
+    # peer.ik. Both must be the same computation.
+    robot = geoik.robot("ur5e")
+    R, p = robot.fk(np.random.default_rng(4).uniform(-np.pi, np.pi, (5, 6)))
+    found, missing = peers.available(robot)
+    assert not missing, missing
+    for peer in found:
+        for i, args in enumerate(peer.inputs(R, p)):
+            Q, is_ls = peer.results(peer.native(*args))
+            Q_ik, is_ls_ik = peer.ik(R[i], p[i])
+            np.testing.assert_array_equal(Q, Q_ik)
+            np.testing.assert_array_equal(is_ls, is_ls_ik)
+        if hasattr(peer, "native_batch"):
+            batch = peer.native_batch(peer.batch_inputs(R, p), 1)
+            for i, s in enumerate(batch):
+                np.testing.assert_array_equal(peer.results(s)[0], peer.ik(R[i], p[i])[0])
+
+
 def test_microbench_json_is_read_as_ns_per_item():
     data = {"benchmarks": [
         {"name": "BM_a<double>_mean", "run_name": "BM_a<double>", "run_type": "aggregate",
@@ -113,7 +132,16 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
             assert ours["kept_orientation"] == ours["poses"]
         else:
             assert ours["valid"] == ours["poses"], set_name
-    assert set(res["timing_python"]) >= {"geoik", "EAIK", "ik-geo", "NumPy reference"}
+    rows = res["timing_python"]["rows"]
+    assert all(r["ns"] > 0 and r["measures"] for r in rows)
+    single = {r["solver"]: r["poses"] for r in rows if r["mode"] == "single"}
+    assert set(single) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik", "NumPy reference"}
+    assert len({n for name, n in single.items() if name != "NumPy reference"}) == 1
+    stacks = {(r["solver"], r["threads"]) for r in rows if r["mode"] == "stack"}
+    assert {("geoik", 1), ("EAIK", 1)} <= stacks
+    assert {r["solver"] for r in rows if r["mode"] == "adapter"} == single.keys() - {
+        "geoik", "NumPy reference"}
+    assert "the clock covers" in printed
     assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
     assert res["timing_cpp"]["ns"]["BM_ur_ik_calibrated"] > 0
 

@@ -7,6 +7,7 @@ round; within it, imports go one way only:
   posesets    random, singular and unreachable poses
   peers       adapters of the other UR solvers (optional packages)
   microbench  runs the C++ benchmark
+  timing      each solver's own call, timed interleaved
   calibrated  the calibrated-arm part (rules, posesets)
   evaluate    the whole evaluation (all of the above)
   report      Markdown and plots of evaluate's results

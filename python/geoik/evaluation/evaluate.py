@@ -16,17 +16,17 @@ The tolerances are in rules.py, which the calibrated-arm part (calibrated.py) sh
 
 import os
 import platform
-import time
 
 import numpy as np
 
-from .. import __version__, metrics, reference
+from .. import __version__, metrics
 from ..paths import line
 from ..poses import transform
 from ..presets import robot as preset, robots
 from . import microbench, peers, posesets
 from .calibrated import calibrated
 from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
+from .timing import timing
 
 SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position (mm)
     ([0, 0, 0, 0, 0, 0], [-817.2, -232.9, 62.8]),
@@ -120,40 +120,6 @@ def boundary(robot, solver, s):
     return out
 
 
-def _per_pose_ns(fn, count, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best / count * 1e9
-
-
-def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
-    """Python ns per pose: one pose per call, geoik's stacked call (one thread and all
-    cores), EAIK's batched call (one thread), and the NumPy reference."""
-    m = min(m_single, len(p))
-    poses = [(R[i], p[i]) for i in range(m)]  # sliced beforehand: the time is the call's
-    out = {}
-    for s in solver_list:
-        out[s.name] = {"single": _per_pose_ns(
-            lambda: [s.solve_one(R_i, p_i) for R_i, p_i in poses], m, repeat)}
-    out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p, threads=1), len(p), repeat)
-    cores = os.cpu_count() or 1
-    if cores > 1:
-        out["geoik"][f"stacked, {cores} threads"] = _per_pose_ns(
-            lambda: robot.ik(R, p, threads=cores), len(p), repeat)
-    for peer in found:
-        if isinstance(peer, peers.EAIK):
-            out[peer.name]["stacked"] = _per_pose_ns(lambda: peer.ik_batch(R, p, 1), len(p),
-                                                     repeat)
-    kin = reference.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
-    k = min(50, len(p))
-    out["NumPy reference"] = {"single": _per_pose_ns(
-        lambda: [reference.ur_ik(kin, R_i, p_i) for R_i, p_i in poses[:k]], k, 1)}
-    return out
-
-
 # The seed's path figure: a straight line between two poses of the UR5e.
 PATH_ENDS = (np.array([0.2, -1.0, 1.4, -0.4, 1.2, 0.3]), np.array([1.6, -1.8, 0.6, -1.5, -0.8, 2.9]))
 
@@ -233,13 +199,14 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     raw["path"] = straight_line_path(robot)
     stage("timing: Python")
     R, p = robot.fk(q)
-    results["timing_python"] = timing(robot, solver_list, found, R, p)
+    results["timing_python"] = timing(robot, found, R, p)
 
     exe = microbench.find(bench)
     stage("timing: C++ microbenchmark" if exe else "timing: C++ microbenchmark not built")
     if exe:
         times, context = microbench.run(exe, bench_repetitions, bench_min_time)
         results["timing_cpp"] = {"executable": exe, "ns": times,
+                                 "measures": {k: microbench.measures(k) for k in times},
                                  "context": {k: context.get(k) for k in (
                                      "host_name", "num_cpus", "mhz_per_cpu",
                                      "library_build_type", "date")}}

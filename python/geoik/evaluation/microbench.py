@@ -9,6 +9,30 @@ from pathlib import Path
 # Where scripts/setup.sh builds it, relative to the repository root (or the working directory).
 DEFAULT_PATHS = ("build/bench/bench/geoik_bench",)
 
+# What each benchmark of bench/bench.cpp times, per item (its template argument aside). Each
+# cycles through 1024 precomputed random UR5e problems; no Python involved.
+MEASURES = {
+    "BM_sp1": "sp1, one subproblem",
+    "BM_sp3": "sp3, one subproblem",
+    "BM_sp4": "sp4, one subproblem",
+    "BM_fwdkin": "fwdkin, one joint vector",
+    "BM_ur_ik": "URSolver::solve, one pose, all 8 solutions",
+    "BM_ur_ik_stack": "URStackSolver::solve (SIMD) on a stack of 1024 poses, all 8 solutions; "
+                      "per pose",
+    "BM_ur_ik_branch": "URSolver::solve_branch, one pose, one branch",
+    "BM_ur_ik_branch_stack": "URStackSolver::solve_branch (SIMD) on a stack of 1024 poses, one "
+                             "branch; per pose",
+    "BM_ur_ik_calibrated": "CalibratedURSolver<double>, one pose of a calibrated UR5e, all 8 "
+                           "refined to 1e-12",
+}
+
+
+def measures(name):
+    """What the benchmark `name` (e.g. "BM_ur_ik<float>") times, with its scalar type."""
+    base, _, scalar = name.partition("<")
+    text = MEASURES.get(base, "(not described)")
+    return f"{text}, {scalar.rstrip('>')}" if scalar else text
+
 
 def find(path=None):
     """The benchmark executable: `path`, else $GEOIK_BENCH, else the set-up script's build

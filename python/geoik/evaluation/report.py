@@ -89,30 +89,53 @@ def markdown(res, plots=()):
     if res.get("calibrated"):
         out += _calibrated(res["calibrated"])
 
-    out += ["", "## Timing (ns per pose, all solutions)", ""]
-    rows = []
-    cpp = res.get("timing_cpp")
-    if cpp:
-        for bench, ns in cpp["ns"].items():
-            rows.append([f"C++ {bench}", _ns(ns), "geoik_bench, median"])
-    else:
-        rows.append(["C++ microbenchmark", "-", "not built (see README)"])
-    for name, t in res["timing_python"].items():
-        rows.append([f"Python {name}, one pose per call", _ns(t["single"]), ""])
-        for key, ns in t.items():
-            if key.startswith("stacked"):
-                threads = key.partition(", ")[2] or "1 thread"
-                rows.append([f"Python {name}, stacked call", _ns(ns),
-                             f"{res['n']:,} poses, {threads}"])
-    out += _table(["what", "ns", "note"], rows)
-    if cpp:
-        ctx = cpp["context"]
-        out += ["", f"C++ figures from `{cpp['executable']}` (UR5e poses; {ctx.get('num_cpus')} "
-                f"CPUs at {ctx.get('mhz_per_cpu')} MHz, {ctx.get('library_build_type')} "
-                "Google Benchmark library)."]
+    out += _timing(res)
     for p in plots:
         out += ["", f"![{p}]({p})"]
     return "\n".join(out) + "\n"
+
+
+def _ratio(x):
+    return "-" if x is None else f"{x:.2f}"
+
+
+def _mode(r):
+    if r["mode"] == "single":
+        return "one pose per call"
+    return f"stack, {r['threads']} thread" + ("s" if r["threads"] > 1 else "")
+
+
+def _timing(res):
+    """The timing section: what each row measures is said in the row."""
+    t = res["timing_python"]
+    out = ["", "## Timing (ns per pose, all solutions)", "",
+           f"Python rows ({t['runs']} runs). " + t["method"], ""]
+    rows = [[r["solver"], _mode(r), f"{r['poses']:,}", _ns(r["ns"]),
+             _ratio(r.get("over_geoik")), r["measures"]]
+            for r in t["rows"] if r["mode"] != "adapter"]
+    out += _table(["solver", "call", "poses", "ns per pose", "times geoik's",
+                   "the clock covers"], rows)
+    adapter = [r for r in t["rows"] if r["mode"] == "adapter"]
+    if adapter:
+        out += ["", "The adapters' cost, not part of the comparison above: one pose per call "
+                "through each adapter (the path the accuracy rows judge), timed in the same runs.",
+                ""]
+        out += _table(["peer", "poses", "through the adapter (ns)", "adapter adds (ns)",
+                       "the clock covers"],
+                      [[r["solver"], f"{r['poses']:,}", _ns(r["ns"]), _ns(r["adapter_adds_ns"]),
+                        r["measures"]] for r in adapter])
+    cpp = res.get("timing_cpp")
+    out += [""]
+    if cpp:
+        ctx = cpp["context"]
+        out += [f"C++ rows: `{cpp['executable']}` (Google Benchmark, median of its repetitions; "
+                f"{ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz, "
+                f"{ctx.get('library_build_type')} Google Benchmark library), ns per item.", ""]
+        out += _table(["benchmark", "ns", "measures"],
+                      [[name, _ns(ns), cpp["measures"][name]] for name, ns in cpp["ns"].items()])
+    else:
+        out += ["C++ microbenchmark: not built (scripts/setup.sh builds it)."]
+    return out
 
 
 def _calibrated(c):
@@ -192,20 +215,22 @@ def plot_timing(res, path):
             if bench.startswith("BM_ur_ik"):
                 labels.append(f"geoik C++ {bench[3:]}")
                 values.append(ns)
-    for name, t in res["timing_python"].items():
-        labels.append(f"{name} Python single")
-        values.append(t["single"])
-        for key, ns in t.items():
-            if key.startswith("stacked"):
-                labels.append(f"{name} Python {key}")
-                values.append(ns)
-    fig, ax = plt.subplots(figsize=(8, 0.4 * len(labels) + 1.2))
+    t = res["timing_python"]
+    for r in t["rows"]:
+        if r["mode"] != "adapter":
+            call = r["measures"].split(",")[0].split("(")[0]  # e.g. "Robot.calculate_IK"
+            labels.append(f"{r['solver']} Python {call}, {_mode(r)}")
+            values.append(r["ns"])
+    fig, ax = plt.subplots(figsize=(9, 0.4 * len(labels) + 1.6))
     y = np.arange(len(labels))
     ax.barh(y, values, color=["C0" if l.startswith("geoik") else "C7" for l in labels])
     ax.set_yticks(y, labels, fontsize=8)
     ax.invert_yaxis()
     ax.set_xscale("log")
     ax.set_xlabel("ns per pose, all solutions (log scale)")
+    fig.suptitle(f"Python: each solver's own call on inputs prepared beforehand (no adapter),\n"
+                 f"the solvers interleaved, median of {t['runs']} runs. C++: geoik_bench, median "
+                 "of its repetitions.\nreport.md says what each row measures.", fontsize=8)
     for yi, v in zip(y, values):
         ax.text(v, yi, f" {v:,.0f}", va="center", fontsize=7)
     fig.tight_layout()
