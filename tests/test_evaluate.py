@@ -3,6 +3,10 @@ the benchmark JSON is read right, and `geoik evaluate` writes a report that pars
 
 import io
 import json
+import os
+import pathlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -107,6 +111,38 @@ def test_progress_writes_one_line_per_stage_off_a_terminal():
     lines = stream.getvalue().splitlines()
     assert len(lines) == 2 and lines[1].endswith("second") and "1/2" in lines[1]
     assert lines[1].startswith("[" + "#" * 12 + "." * 12 + "]")
+
+
+def _unwritable_places(tmp_path):
+    """--out folders that cannot be made or written: under a file, a file, a read-only folder
+    (chmod'ed for a user; root writes through permissions, so /sys, read-only even to root)."""
+    a_file = tmp_path / "a_file"
+    a_file.write_text("")
+    read_only = pathlib.Path("/sys/kernel")
+    if os.geteuid() != 0:
+        read_only = tmp_path / "read_only"
+        read_only.mkdir()
+        read_only.chmod(0o500)
+    return [a_file / "report", a_file, read_only]
+
+
+def test_evaluate_refuses_an_out_folder_it_cannot_write_before_evaluating(tmp_path, capsys,
+                                                                          monkeypatch):
+    def never(*args, **kwargs):
+        raise AssertionError("evaluated before checking --out")
+    monkeypatch.setattr(cli.evaluate, "evaluate", never)
+    for out in _unwritable_places(tmp_path):
+        assert cli.main(["evaluate", "--out", str(out)]) == 2
+        captured = capsys.readouterr()
+        assert captured.out == ""
+        assert captured.err.startswith(f"geoik evaluate: cannot write to --out {out}: ")
+        assert captured.err.count("\n") == 1, captured.err
+    # The console script, as a user runs it: one line, a non-zero exit, no traceback.
+    geoik_script = pathlib.Path(sys.executable).with_name("geoik")
+    run = subprocess.run([str(geoik_script), "evaluate", "--out", str(tmp_path / "a_file" / "x")],
+                         capture_output=True, text=True)
+    assert run.returncode == 2 and run.stdout == ""
+    assert run.stderr.count("\n") == 1 and "Not a directory" in run.stderr, run.stderr
 
 
 def test_evaluate_writes_report_and_plots(tmp_path, capsys):

@@ -6,7 +6,9 @@ results.json and plots.
 """
 
 import argparse
+import os
 import sys
+import tempfile
 import time
 
 from ..presets import robots
@@ -50,6 +52,19 @@ def _seconds(text):
     return value
 
 
+def _unwritable(folder):
+    """Why `folder` cannot hold the report (created if missing), or None if it can."""
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        return "it is a file, not a folder"
+    try:
+        os.makedirs(folder, exist_ok=True)
+        with tempfile.TemporaryFile(dir=folder):  # a real write: permissions alone can lie
+            pass
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    return None
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="geoik", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -65,6 +80,11 @@ def main(argv=None):
     e.add_argument("--bench-min-time", type=_seconds, default=0.2, metavar="SECONDS")
     args = parser.parse_args(argv)
 
+    # Checked before the evaluation, not after it has run for half a minute.
+    why = args.out and _unwritable(args.out)
+    if why:
+        print(f"geoik evaluate: cannot write to --out {args.out}: {why}", file=sys.stderr)
+        return 2
     progress = Progress()
     results, raw = evaluate.evaluate(args.robot, args.n, args.seed, args.bench,
                                      args.bench_repetitions, args.bench_min_time, progress)
