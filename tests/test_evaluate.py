@@ -1,6 +1,10 @@
 """The evaluation: its pose sets are what they claim, the peer adapters map frames exactly,
-the benchmark JSON is read right, and `geoik evaluate` writes a report that parses."""
+the benchmark JSON is read right, and `geoik evaluate` writes a report that parses.
 
+Nothing here skips: the test extras install the peers and matplotlib, and scripts/setup.sh
+builds the benchmark, so a missing one is a broken set-up and fails, saying how to mend it."""
+
+import importlib
 import io
 import json
 import os
@@ -14,6 +18,36 @@ import pytest
 import geoik
 from geoik.evaluation import cli, microbench, peers, posesets
 from helpers import ALL_ROBOTS
+
+
+SETUP = "scripts/setup.sh installs it (or: .venv/bin/python -m pip install '.[test]')"
+
+
+def _peers(robot):
+    """Every peer, bound to robot; fails if any is missing."""
+    found, missing = peers.available(robot)
+    if missing:
+        pytest.fail("peer solvers missing: " + "; ".join(
+            f"{name}: {why}" for name, why in missing.items()) + f". {SETUP}", pytrace=False)
+    return found
+
+
+def _bench():
+    """The geoik_bench executable; fails if it is not built."""
+    exe = microbench.find()
+    if exe is None:
+        pytest.fail("geoik_bench not found (looked for $GEOIK_BENCH and build/bench/bench/"
+                    "geoik_bench under the working directory): scripts/setup.sh builds it; run "
+                    "the tests from the repository root", pytrace=False)
+    return exe
+
+
+def _matplotlib_image():
+    try:
+        return importlib.import_module("matplotlib.image")
+    except ImportError as exc:
+        pytest.fail(f"matplotlib missing ({exc}), needed to read the plots: {SETUP}",
+                    pytrace=False)
 
 
 def _perp(x, h):
@@ -65,9 +99,7 @@ def test_every_peer_is_installed_and_maps_exactly():
     # The test extras install all three; a mapping checked to 1e-12 on every preset each has.
     q = np.random.default_rng(3).uniform(-np.pi, np.pi, (50, 6))
     for name in ALL_ROBOTS:
-        found, missing = peers.available(geoik.robot(name))
-        assert not missing, missing
-        for peer in found:
+        for peer in _peers(geoik.robot(name)):
             assert peer.mapping_error(q) < 1e-12, f"{peer.name} on {name}"
             Q, _ = peer.ik(*geoik.robot(name).fk(q[0]))
             assert Q.shape[1] == 6 and len(Q) >= 1
@@ -78,9 +110,7 @@ def test_the_timed_native_calls_answer_as_the_judged_adapters():
     # peer.ik. Both must be the same computation.
     robot = geoik.robot("ur5e")
     R, p = robot.fk(np.random.default_rng(4).uniform(-np.pi, np.pi, (5, 6)))
-    found, missing = peers.available(robot)
-    assert not missing, missing
-    for peer in found:
+    for peer in _peers(robot):
         for i, args in enumerate(peer.inputs(R, p)):
             Q, is_ls = peer.results(peer.native(*args))
             Q_ik, is_ls_ik = peer.ik(R[i], p[i])
@@ -146,8 +176,8 @@ def test_evaluate_refuses_an_out_folder_it_cannot_write_before_evaluating(tmp_pa
 
 
 def test_evaluate_writes_report_and_plots(tmp_path, capsys):
-    assert microbench.find() is not None, "geoik_bench not built: run scripts/setup.sh"
-    assert cli.main(["evaluate", "--n", "200", "--out", str(tmp_path),
+    _peers(geoik.robot("ur5e"))
+    assert cli.main(["evaluate", "--n", "200", "--out", str(tmp_path), "--bench", _bench(),
                      "--bench-repetitions", "1", "--bench-min-time", "0.01"]) == 0
     printed = capsys.readouterr().out
     assert "## Accuracy" in printed and "| geoik | 100.00% | 8.00 |" in printed
@@ -194,7 +224,7 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     report = (tmp_path / "report.md").read_text()
     assert report.count("![") == 3 and "## Singular and unreachable poses" in report
     assert "## Calibrated arm" in report
-    import matplotlib.image
+    image_module = _matplotlib_image()
     for png in ("accuracy.png", "timing.png", "path.png"):
-        image = matplotlib.image.imread(tmp_path / png)
+        image = image_module.imread(tmp_path / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400
