@@ -7,7 +7,8 @@ import pytest
 
 import geoik
 from geoik import limits as lim
-from geoik import paths, posesets
+from geoik import paths
+from geoik.evaluation import posesets
 from geoik.presets import nominal_dh, perturbed_dh
 from geoik.robot import SAME_TOL
 from geoik.metrics import rotation_angle, wrapped

@@ -1,15 +1,53 @@
 """The evaluation: its pose sets are what they claim, the peer adapters map frames exactly,
-the benchmark JSON is read right, and `geoik evaluate` writes a report that parses."""
+the benchmark JSON is read right, and `geoik evaluate` writes a report that parses.
 
+Nothing here skips: the test extras install the peers and matplotlib, and scripts/setup.sh
+builds the benchmark, so a missing one is a broken set-up and fails, saying how to mend it."""
+
+import importlib
 import io
 import json
+import os
+import pathlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import geoik
-from geoik import cli, microbench, peers, posesets
+from geoik.evaluation import cli, microbench, peers, posesets
 from helpers import ALL_ROBOTS
+
+
+SETUP = "scripts/setup.sh installs it (or: .venv/bin/python -m pip install '.[test]')"
+
+
+def _peers(robot):
+    """Every peer, bound to robot; fails if any is missing."""
+    found, missing = peers.available(robot)
+    if missing:
+        pytest.fail("peer solvers missing: " + "; ".join(
+            f"{name}: {why}" for name, why in missing.items()) + f". {SETUP}", pytrace=False)
+    return found
+
+
+def _bench():
+    """The geoik_bench executable; fails if it is not built."""
+    exe = microbench.find()
+    if exe is None:
+        pytest.fail("geoik_bench not found (looked for $GEOIK_BENCH and build/bench/bench/"
+                    "geoik_bench under the working directory): scripts/setup.sh builds it; run "
+                    "the tests from the repository root", pytrace=False)
+    return exe
+
+
+def _matplotlib_image():
+    try:
+        return importlib.import_module("matplotlib.image")
+    except ImportError as exc:
+        pytest.fail(f"matplotlib missing ({exc}), needed to read the plots: {SETUP}",
+                    pytrace=False)
 
 
 def _perp(x, h):
@@ -61,12 +99,27 @@ def test_every_peer_is_installed_and_maps_exactly():
     # The test extras install all three; a mapping checked to 1e-12 on every preset each has.
     q = np.random.default_rng(3).uniform(-np.pi, np.pi, (50, 6))
     for name in ALL_ROBOTS:
-        found, missing = peers.available(geoik.robot(name))
-        assert not missing, missing
-        for peer in found:
+        for peer in _peers(geoik.robot(name)):
             assert peer.mapping_error(q) < 1e-12, f"{peer.name} on {name}"
             Q, _ = peer.ik(*geoik.robot(name).fk(q[0]))
             assert Q.shape[1] == 6 and len(Q) >= 1
+
+
+def test_the_timed_native_calls_answer_as_the_judged_adapters():
+    # Timing calls peer.native on peer.inputs(), prepared beforehand; judging goes through
+    # peer.ik. Both must be the same computation.
+    robot = geoik.robot("ur5e")
+    R, p = robot.fk(np.random.default_rng(4).uniform(-np.pi, np.pi, (5, 6)))
+    for peer in _peers(robot):
+        for i, args in enumerate(peer.inputs(R, p)):
+            Q, is_ls = peer.results(peer.native(*args))
+            Q_ik, is_ls_ik = peer.ik(R[i], p[i])
+            np.testing.assert_array_equal(Q, Q_ik)
+            np.testing.assert_array_equal(is_ls, is_ls_ik)
+        if hasattr(peer, "native_batch"):
+            batch = peer.native_batch(peer.batch_inputs(R, p), 1)
+            for i, s in enumerate(batch):
+                np.testing.assert_array_equal(peer.results(s)[0], peer.ik(R[i], p[i])[0])
 
 
 def test_microbench_json_is_read_as_ns_per_item():
@@ -90,9 +143,41 @@ def test_progress_writes_one_line_per_stage_off_a_terminal():
     assert lines[1].startswith("[" + "#" * 12 + "." * 12 + "]")
 
 
+def _unwritable_places(tmp_path):
+    """--out folders that cannot be made or written: under a file, a file, a read-only folder
+    (chmod'ed for a user; root writes through permissions, so /sys, read-only even to root)."""
+    a_file = tmp_path / "a_file"
+    a_file.write_text("")
+    read_only = pathlib.Path("/sys/kernel")
+    if os.geteuid() != 0:
+        read_only = tmp_path / "read_only"
+        read_only.mkdir()
+        read_only.chmod(0o500)
+    return [a_file / "report", a_file, read_only]
+
+
+def test_evaluate_refuses_an_out_folder_it_cannot_write_before_evaluating(tmp_path, capsys,
+                                                                          monkeypatch):
+    def never(*args, **kwargs):
+        raise AssertionError("evaluated before checking --out")
+    monkeypatch.setattr(cli.evaluate, "evaluate", never)
+    for out in _unwritable_places(tmp_path):
+        assert cli.main(["evaluate", "--out", str(out)]) == 2
+        captured = capsys.readouterr()
+        assert captured.out == ""
+        assert captured.err.startswith(f"geoik evaluate: cannot write to --out {out}: ")
+        assert captured.err.count("\n") == 1, captured.err
+    # The console script, as a user runs it: one line, a non-zero exit, no traceback.
+    geoik_script = pathlib.Path(sys.executable).with_name("geoik")
+    run = subprocess.run([str(geoik_script), "evaluate", "--out", str(tmp_path / "a_file" / "x")],
+                         capture_output=True, text=True)
+    assert run.returncode == 2 and run.stdout == ""
+    assert run.stderr.count("\n") == 1 and "Not a directory" in run.stderr, run.stderr
+
+
 def test_evaluate_writes_report_and_plots(tmp_path, capsys):
-    assert microbench.find() is not None, "geoik_bench not built: run scripts/setup.sh"
-    assert cli.main(["evaluate", "--n", "200", "--out", str(tmp_path),
+    _peers(geoik.robot("ur5e"))
+    assert cli.main(["evaluate", "--n", "200", "--out", str(tmp_path), "--bench", _bench(),
                      "--bench-repetitions", "1", "--bench-min-time", "0.01"]) == 0
     printed = capsys.readouterr().out
     assert "## Accuracy" in printed and "| geoik | 100.00% | 8.00 |" in printed
@@ -113,7 +198,16 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
             assert ours["kept_orientation"] == ours["poses"]
         else:
             assert ours["valid"] == ours["poses"], set_name
-    assert set(res["timing_python"]) >= {"geoik", "EAIK", "ik-geo", "NumPy reference"}
+    rows = res["timing_python"]["rows"]
+    assert all(r["ns"] > 0 and r["measures"] for r in rows)
+    single = {r["solver"]: r["poses"] for r in rows if r["mode"] == "single"}
+    assert set(single) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik", "NumPy reference"}
+    assert len({n for name, n in single.items() if name != "NumPy reference"}) == 1
+    stacks = {(r["solver"], r["threads"]) for r in rows if r["mode"] == "stack"}
+    assert {("geoik", 1), ("EAIK", 1)} <= stacks
+    assert {r["solver"] for r in rows if r["mode"] == "adapter"} == single.keys() - {
+        "geoik", "NumPy reference"}
+    assert "the clock covers" in printed
     assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
     assert res["timing_cpp"]["ns"]["BM_ur_ik_calibrated"] > 0
 
@@ -130,7 +224,7 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     report = (tmp_path / "report.md").read_text()
     assert report.count("![") == 3 and "## Singular and unreachable poses" in report
     assert "## Calibrated arm" in report
-    import matplotlib.image
+    image_module = _matplotlib_image()
     for png in ("accuracy.png", "timing.png", "path.png"):
-        image = matplotlib.image.imread(tmp_path / png)
+        image = image_module.imread(tmp_path / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400

@@ -1,6 +1,6 @@
 """Pose sets for evaluating a UR-style arm: random, singular, and beyond the reach.
 
-Each generator takes a URRobot, a count and a NumPy Generator, and returns a PoseSet. Joint
+Each generator takes a Robot, a count and a NumPy Generator, and returns a PoseSet. Joint
 vectors are drawn uniformly from [-pi, pi]^6 and then constrained:
 - wrist:    q5 = 0 or pi (half each): axes 2, 3, 4 and 6 parallel.
 - elbow:    the elbow stretched, ||p_23 + R(h2, q3) p_34|| at its maximum (q3 = 0 on a UR).
@@ -15,8 +15,8 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
-from .kinematics import rot_stack
-from .subproblems import sp1, sp4
+from ..kinematics import rot_stack
+from ..subproblems import sp1, sp4
 
 
 class PoseSet(NamedTuple):

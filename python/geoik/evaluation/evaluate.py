@@ -11,20 +11,22 @@ Rules (the same for every solver, all measured with geoik's forward kinematics):
 - Valid: a solution reproduces the pose within VALID_TOL (m and rad). Exact but flagged
   least-squares: flagged, yet within EXACT_TOL. Wrong: claims exact, but misses by more than
   VALID_TOL. NaN: a returned solution with a non-finite angle.
+The tolerances are in rules.py, which the calibrated-arm part (calibrated.py) shares.
 """
 
 import os
 import platform
-import time
 
 import numpy as np
 
-from . import metrics, microbench, peers, posesets, reference
-from .presets import robot as preset, robots
-
-SUCCESS_TOL = 1e-6
-VALID_TOL = 1e-6
-EXACT_TOL = 1e-12
+from .. import __version__, metrics
+from ..paths import line
+from ..poses import transform
+from ..presets import robot as preset, robots
+from . import microbench, peers, posesets
+from .calibrated import calibrated
+from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
+from .timing import timing
 
 SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position (mm)
     ([0, 0, 0, 0, 0, 0], [-817.2, -232.9, 62.8]),
@@ -60,20 +62,10 @@ class Solver:
 
 def solvers(robot):
     """geoik and every importable peer, bound to robot; and {peer: why it is missing}."""
-    from . import __version__
     found, missing = peers.available(robot)
     out = [Solver("geoik", __version__, solve_one=robot.ik, solve_stack=robot.ik)]
     out += [Solver(p.name, p.version, solve_one=p.ik) for p in found]
     return out, found, missing
-
-
-def _summary(x):
-    x = np.asarray(x, dtype=float)
-    x = x[np.isfinite(x)]
-    if x.size == 0:
-        return {"min": None, "median": None, "p95": None, "max": None}
-    return {"min": float(x.min()), "median": float(np.median(x)),
-            "p95": float(np.percentile(x, 95)), "max": float(x.max())}
 
 
 def _errors(robot, R, p, Q, returned):
@@ -95,9 +87,9 @@ def accuracy(robot, solver, q):
         "poses": int(len(q)),
         "success": float(np.mean(joint < SUCCESS_TOL)),
         "solutions_per_pose": float(returned.sum() / len(q)),
-        "joint": _summary(joint),
-        "position": _summary(raw["position"]),
-        "orientation": _summary(raw["orientation"]),
+        "joint": summary(joint),
+        "position": summary(raw["position"]),
+        "orientation": summary(raw["orientation"]),
         "wrong": int(np.sum(claims & (err > VALID_TOL))),
         "nan": int(np.sum(returned & ~finite)),
     }, raw
@@ -124,41 +116,7 @@ def boundary(robot, solver, s):
         ratio = best[np.isfinite(best)] / s.gap
         out["gap"] = s.gap
         out["kept_orientation"] = int(np.isfinite(best).sum())
-        out["best_over_gap"] = _summary(ratio)
-    return out
-
-
-def _per_pose_ns(fn, count, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best / count * 1e9
-
-
-def timing(robot, solver_list, found, R, p, m_single=1000, repeat=5):
-    """Python ns per pose: one pose per call, geoik's stacked call (one thread and all
-    cores), EAIK's batched call (one thread), and the NumPy reference."""
-    m = min(m_single, len(p))
-    poses = [(R[i], p[i]) for i in range(m)]  # sliced beforehand: the time is the call's
-    out = {}
-    for s in solver_list:
-        out[s.name] = {"single": _per_pose_ns(
-            lambda: [s.solve_one(R_i, p_i) for R_i, p_i in poses], m, repeat)}
-    out["geoik"]["stacked"] = _per_pose_ns(lambda: robot.ik(R, p, threads=1), len(p), repeat)
-    cores = os.cpu_count() or 1
-    if cores > 1:
-        out["geoik"][f"stacked, {cores} threads"] = _per_pose_ns(
-            lambda: robot.ik(R, p, threads=cores), len(p), repeat)
-    for peer in found:
-        if isinstance(peer, peers.EAIK):
-            out[peer.name]["stacked"] = _per_pose_ns(lambda: peer.ik_batch(R, p, 1), len(p),
-                                                     repeat)
-    kin = reference.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
-    k = min(50, len(p))
-    out["NumPy reference"] = {"single": _per_pose_ns(
-        lambda: [reference.ur_ik(kin, R_i, p_i) for R_i, p_i in poses[:k]], k, 1)}
+        out["best_over_gap"] = summary(ratio)
     return out
 
 
@@ -169,8 +127,6 @@ PATH_ENDS = (np.array([0.2, -1.0, 1.4, -0.4, 1.2, 0.3]), np.array([1.6, -1.8, 0.
 def straight_line_path(robot, n=300):
     """All 8 solutions along the straight line between the poses of PATH_ENDS: s (n,), the
     joints of each branch unwrapped along the path (n, 8, 6), their flags (n, 8)."""
-    from .paths import line
-    from .poses import transform
     T0, T1 = (transform(*robot.fk(q)) for q in PATH_ENDS)
     P = line(T0, T1, n)
     Q, is_ls = robot.ik(P[:, :3, :3], P[:, :3, 3])
@@ -237,20 +193,20 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
                                            for s in solver_list}
 
     stage("calibrated arm")
-    from .evaluate_calibrated import calibrated  # it takes this module's rules
     results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
                                        seed=seed + 3)
 
     raw["path"] = straight_line_path(robot)
     stage("timing: Python")
     R, p = robot.fk(q)
-    results["timing_python"] = timing(robot, solver_list, found, R, p)
+    results["timing_python"] = timing(robot, found, R, p)
 
     exe = microbench.find(bench)
     stage("timing: C++ microbenchmark" if exe else "timing: C++ microbenchmark not built")
     if exe:
         times, context = microbench.run(exe, bench_repetitions, bench_min_time)
         results["timing_cpp"] = {"executable": exe, "ns": times,
+                                 "measures": {k: microbench.measures(k) for k in times},
                                  "context": {k: context.get(k) for k in (
                                      "host_name", "num_cpus", "mhz_per_cpu",
                                      "library_build_type", "date")}}
