@@ -472,6 +472,12 @@ PYBIND11_MODULE(_core, m) {
     return out;
   }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"));
 
+  m.def("arm_size", [](const Array& H, const Array& P) {
+    // The scale of every length tolerance (geoik::arm_size): link lengths, origins compacted.
+    if (H.ndim() == 2 && H.shape(1) == 7) return arm_size(kinematics_n<7>(H, P));
+    return arm_size(kinematics_n<6>(H, P));
+  }, py::arg("H"), py::arg("P"));
+
   m.def("compact", [](const Array& H, const Array& P, const Array& R_6T) {
     return to_numpy(compact(kinematics(H, P, R_6T)));
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"));

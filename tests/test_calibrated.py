@@ -10,7 +10,7 @@ from geoik import limits as lim
 from geoik import paths
 from geoik.evaluation import posesets
 from geoik.presets import nominal_dh, perturbed_dh
-from geoik.robot import SAME_TOL
+from geoik.arm import SAME_TOL
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
 from helpers import random_q
@@ -23,17 +23,13 @@ def calibration(seed):
     return perturbed_dh("ur5e", np.random.default_rng(seed))
 
 
-def arm_size(robot):
-    return np.linalg.norm(robot.kin.P[:, 1:], axis=0).sum()
-
-
 def check_exact(robot, R, p, Q, is_ls):
     """Every solution not flagged reproduces its pose on the exact model to 1e-12 (position
     relative to the arm's size)."""
     assert np.isfinite(Q).all()
     R_ik, p_ik = robot.fk(Q)
     exact = ~is_ls
-    assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12 * arm_size(robot)
+    assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12 * robot.size
     assert rotation_angle(R_ik, R[..., None, :, :])[exact].max() <= 1e-12
 
 
@@ -102,7 +98,7 @@ def test_an_arm_far_from_ur_structure_is_refused():
     alpha = ALPHA.copy()
     alpha[1] = np.deg2rad(10)
     with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*ur: no "
-                                         r"\(largest gap: axes 2 and 3 parallel, 0.174 rad\)"):
+                                         r"\(largest gap: axes 2 and 3 parallel, 0.175 rad\)"):
         geoik.Robot.from_dh(alpha, A, D)
 
 

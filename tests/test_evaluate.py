@@ -214,10 +214,12 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     cal = res["calibrated"]
     ours = cal["geoik"]
     assert ours["wrong"] == 0 and ours["nan"] == 0 and ours["found"] >= 0.95
-    assert ours["position"]["max"] <= 1e-12 and ours["orientation"]["max"] <= 1e-12
+    # The refinement's position tolerance is 1e-12 of each calibrated arm's size.
+    size = max(cal["sizes_m"])
+    assert ours["position"]["max"] <= 1e-12 * size and ours["orientation"]["max"] <= 1e-12
     # An analytic solver that ignores the calibration misses the real arm by millimetres.
     assert cal["nominal_analytic"]["position"]["median"] > 1e-4
-    assert all(s["wrong"] == 0 and s["position"]["max"] <= 1e-12 for s in cal["sets"].values())
+    assert all(s["wrong"] == 0 and s["position"]["max"] <= 1e-12 * size for s in cal["sets"].values())
     wrist = next(s for name, s in cal["sets"].items() if name.startswith("wrist"))
     assert wrist["found_ik_all"] > wrist["found"]
 

@@ -117,12 +117,15 @@ def _changed(change):
 
 
 def _size(kin):
-    return np.linalg.norm(kin.P[:, 1:], axis=0).sum()
+    return geoik.Robot(kin).size
 
 
 @pytest.mark.parametrize("change, what, gap", [
     (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.01) @ H[:, 2]),
-     "axes 2 and 3 parallel", lambda kin: np.sin(0.01)),
+     "axes 2 and 3 parallel", lambda kin: 0.01),
+    # Tilted in the plane of axes 2 and 3: nearly parallel lines that meet far away.
+    (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ez, 0.003) @ H[:, 2]),
+     "axes 2 and 3 parallel", lambda kin: 0.003),
     (lambda H, P: P.__setitem__((slice(None), 1), P[:, 1] + 0.002 * ex),
      "axes 1 and 2 intersect", lambda kin: 0.002 / _size(kin)),
     (lambda H, P: P.__setitem__((slice(None), 5), P[:, 5] + 0.003 * ex),
@@ -177,7 +180,7 @@ def test_an_antiparallel_axis_is_a_joint_sign(joint):
 @pytest.mark.parametrize("change, message", [
     (lambda H, P: H.__setitem__((slice(None), 0), H[:, 1]), r"ur: no \(largest gap: axes 1 and 2 intersect"),
     (lambda H, P: H.__setitem__((slice(None), 2), ref.rot(ex, 0.2) @ H[:, 2]),
-     r"ur: no \(largest gap: axes 2 and 3 parallel, 0.199 rad\)"),
+     r"ur: no \(largest gap: axes 2 and 3 parallel, 0.2 rad\)"),
     # a3 = 0: axes 3 and 4 on one line, so joints 3 and 4 are one joint's worth of motion.
     (lambda H, P: (P.__setitem__((slice(None), 4), P[:, 4] + P[:, 3]),
                    P.__setitem__((slice(None), 3), 0 * P[:, 3])),

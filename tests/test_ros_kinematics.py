@@ -104,7 +104,7 @@ def test_calibrated_file_round_trips(tmp_path):
     sol = robot.ik(R, p)
     R_ik, p_ik = robot.fk(sol.q)
     exact = ~sol.is_ls
-    size = np.linalg.norm(robot.kin.P[:, 1:], axis=0).sum()  # tolerances relative to it
+    size = robot.size  # tolerances are relative to it
     assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * size
     assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1e-12
     found = np.where(sol.is_ls, np.inf, np.abs(wrapped(sol.q - q[:, None])).max(-1)).min(-1)

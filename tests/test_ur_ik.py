@@ -36,6 +36,12 @@ def test_round_trip(name):
     assert np.isfinite(Q).all()
 
 
+def pose_distance(robot, Q, R, p):
+    """Position error plus rotation angle of each row of Q (K, 6) from the pose (R, p)."""
+    R_ik, p_ik = robot.fk(Q)
+    return np.linalg.norm(p_ik - p, axis=-1) + rotation_angle(R_ik, R)
+
+
 @pytest.mark.parametrize("name", ALL_ROBOTS)
 def test_agrees_with_reference(name):
     # The same 10,000 poses as the round trip, solution by solution (same branch order).
@@ -45,11 +51,20 @@ def test_agrees_with_reference(name):
     q = random_q(np.random.default_rng(1000 + ALL_ROBOTS.index(name)), n)
     R, p = robot.fk(q)
     Q, is_ls = robot.ik(R, p)
+    polished = 0
     for i in range(n):
         Q_ref, is_ls_ref = ref.ur_ik(kin, R[i], p[i])
         np.testing.assert_array_equal(is_ls[i], is_ls_ref, err_msg=f"{name} case {i}")
-        err = np.abs(wrapped(Q[i] - Q_ref)).max()
-        assert err < 1e-9, f"{name} case {i}: solutions differ by {err:.3g} rad"
+        err = np.abs(wrapped(Q[i] - Q_ref)).max(-1)
+        # A least-squares row next to the wrist singularity is refined on the arm (URSolver's
+        # polish): it may leave the reference's closed-form answer, but only for a nearer one.
+        moved = err >= 1e-9
+        assert not (moved & ~is_ls[i]).any(), f"{name} case {i}: solutions differ by {err.max():.3g} rad"
+        if moved.any():
+            polished += 1
+            near = lambda q: pose_distance(robot, q, R[i], p[i])
+            assert (near(Q[i][moved]) <= near(Q_ref[moved]) * (1 + 1e-12) + 1e-15).all()
+    assert polished <= n // 1000, polished  # rare: measured 1 of 10,000 on the ur30
 
 
 def test_zero_pose_of_the_seed():

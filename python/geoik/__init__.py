@@ -9,7 +9,7 @@ from .kinematics import Kinematics, axis_pairs, dh_to_kin, fwdkin, rot
 from .poses import pose_from_rotvec, pose_to_rotvec
 from . import paths
 from .families import FAMILIES, classify, family
-from .robot import CalibratedURRobot, IKRefined, Robot, URRobot, ur_ik
+from .arm import CalibratedURRobot, IKRefined, Robot, URRobot, ur_ik
 from .presets import nominal_dh, perturbed_dh, robot, robots, ur_dh
 from .ros_kinematics import load_calibration, ros_kinematics
 from .results import IKAll, IKChoice, IKSolution, IKSolutions

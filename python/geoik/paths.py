@@ -95,12 +95,17 @@ def follow(robot, R, p, q_start, tol=1e-6):
         q_c, ok = refine_from(R[i], p[i], q_prev)
         q_c = q_prev + wrapped(q_c - q_prev)
         if ok and np.linalg.norm(q_c - q_prev) < step[b]:
-            b = int(np.nanargmin(np.linalg.norm(cand - q_c, axis=1)))
-            cand[b], is_ls[i, b] = q_c, False
+            gap = np.abs(cand - q_c).max(axis=1)
+            b = int(np.nanargmin(gap))
+            # The branch's closed form where it is that solution (machine precision, where
+            # the refinement stops at its tolerance); the refined one where no branch is.
+            if not gap[b] < 1e-7:
+                cand[b], is_ls[i, b] = q_c, False
         q[i], branch[i], q_prev = cand[b], b, cand[b]
     is_ls = is_ls[np.arange(n), branch]
-    s = robot.singularities(q, tol)
-    at = s["wrist"] | s["elbow"] | s["shoulder"]
+    at = np.zeros(n, dtype=bool)
+    for m in robot.singular_measures(q):  # none for a family without measures
+        at |= np.abs(m) <= tol
     crossing = np.zeros(n, dtype=bool)
     crossing[1:] = _sign_changes(robot, q)
     return IKPath(q, is_ls, branch, np.nonzero(at | crossing)[0], np.nonzero(is_ls)[0],

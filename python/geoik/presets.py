@@ -6,7 +6,7 @@ import numpy as np
 from . import _core
 from . import limits as lim
 from .kinematics import Kinematics
-from .robot import Robot
+from .arm import Robot
 
 
 def _check_name(name):

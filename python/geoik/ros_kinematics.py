@@ -13,7 +13,7 @@ and the description's tool0 coincides with wrist_3_link.
 
 import numpy as np
 
-from .robot import Robot
+from .arm import Robot
 from .kinematics import Kinematics
 from .poses import rpy
 

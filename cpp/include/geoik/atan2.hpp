@@ -47,12 +47,9 @@ template <> struct AtanSeries<float> {
 /// -0 and pi); infinite inputs are not supported.
 /// One packet of lanes, on Eigen's packet primitives (SSE2 by default, AVX with
 /// -march=native): Eigen 3.4 evaluates Array::select one scalar at a time, with branches.
-template <typename T>
-typename Eigen::internal::packet_traits<T>::type atan2_packet(
-    const typename Eigen::internal::packet_traits<T>::type& py,
-    const typename Eigen::internal::packet_traits<T>::type& px) {
+template <typename T, typename Packet = typename Eigen::internal::packet_traits<T>::type>
+Packet atan2_packet(const Packet& py, const Packet& px) {
   using namespace Eigen::internal;
-  using Packet = typename packet_traits<T>::type;
   using P = detail::PiParts<T>;
   using Series = detail::AtanSeries<T>;
   const Packet zero = pset1<Packet>(T(0));

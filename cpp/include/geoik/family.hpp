@@ -13,8 +13,10 @@
 ///                                  arm (the near-family path's start)
 ///   Solver<T>                      solve_lanes / solve_branch_lanes over a lane type
 ///                                  (lane_io.hpp drives them for one pose and for stacks)
-///   branch_name(b)                 what a user of such an arm calls solution b
+///   bit_names                      what each bit of a branch index chooses (the UR family:
+///                                  elbow, wrist, shoulder roots)
 ///   measures / folds               the near-family path's branch check (near_family.hpp)
+///   example<T>()                   an arm of the family, for the contract tests
 #pragma once
 
 #include <algorithm>
@@ -37,13 +39,6 @@ struct Condition {
   double gap;        // 0 when the condition holds exactly
   bool is_angle;     // true: rad; false: relative length
 };
-
-/// The sum of the link lengths |p_12| + ... + |p_NT|: the scale of every length tolerance.
-template <typename T, int N> T arm_size(const Kinematics<T, N>& kin) {
-  T size = T(0);
-  for (int i = 1; i <= N; ++i) size += kin.P.col(i).norm();
-  return std::max(size, std::numeric_limits<T>::min());
-}
 
 /// A family applies exactly when every gap is within exact_gap (rounding of the arm's own
 /// numbers: 64 ulp of 1), and through the near-family path when every gap is within near_gap
@@ -86,6 +81,16 @@ template <typename T, int N> Kinematics<T, N> compact(const Kinematics<T, N>& ki
   for (int i = 1; i < N; ++i) out.P.col(i) = moved[i] - moved[i - 1];
   out.P.col(N) = origin[N - 1] + kin.P.col(N) - moved[N - 1];
   return out;
+}
+
+/// The sum of the link lengths |p_12| + ... + |p_NT| with the joint origins compacted: the
+/// scale of every length tolerance. Compacted, because a POE or DH origin may lie anywhere on
+/// its axis (hundreds of metres away for nearly parallel DH axes), which would inflate it.
+template <typename T, int N> T arm_size(const Kinematics<T, N>& kin) {
+  const Kinematics<T, N> c = compact(kin);
+  T size = T(0);
+  for (int i = 1; i <= N; ++i) size += c.P.col(i).norm();
+  return std::max(size, std::numeric_limits<T>::min());
 }
 
 /// Kinematics in a family's form, and the sign of each joint relative to the input's (-1

@@ -8,17 +8,12 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "geoik/lane_math.hpp"
 
 namespace geoik {
 namespace lanes {
-
-/// A tool pose per lane: R_0T by rows, p_0T.
-template <typename T, typename P = typename Pack<T>::Packet> struct PoseIn {
-  Pack<T, P> R[3][3];
-  V3<T, P> p;
-};
 
 /// M solutions of N joints per lane, with their least-squares flags (masks).
 template <typename T, typename P, int M, int N> struct SolutionsOut {
@@ -87,29 +82,59 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
   }
 }
 
-/// One pose on a scalar lane: the same operations as the pose inside a stack.
+/// One pose. Every solution: the family's branches side by side on SIMD lanes, one branch a
+/// lane (solve_branch_lanes), W at a time; one branch alone: a scalar lane. Both run the
+/// lane code a stack runs, so each solution has the bits it has inside a stack (the branch
+/// chosen per lane picks the same roots the all-branch chain takes, from the same values).
 template <typename Solver, typename T>
 void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, bool* is_ls) {
   using One = Pack<T, T>;
-  constexpr int M = Solver::max_solutions, N = Solver::dof;
+  using SIMD = Pack<T>;
+  constexpr int M = Solver::max_solutions, N = Solver::dof, W = SIMD::size;
   PoseIn<T, T> X;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) X.R[r][c] = One{R[3 * r + c]};
   X.p = {One{p[0]}, One{p[1]}, One{p[2]}};
   const bool good = finite(X).v != T(0);
   const T nan = std::numeric_limits<T>::quiet_NaN();
-  const auto put = [&](int s, const One* q, One ls) {
-    for (int k = 0; k < N; ++k) Q[N * s + k] = good ? q[k].v : nan;
-    is_ls[s] = !good || ls.v != T(0);
-  };
-  if (branch < 0) {
-    SolutionsOut<T, T, M, N> out;
-    solver.solve_lanes(X, out);
-    for (int s = 0; s < M; ++s) put(s, out.q[s], out.ls[s]);
-  } else {
-    SolutionsOut<T, T, 1, N> out;
-    solver.solve_branch_lanes(X, One{T(branch)}, out);
-    put(0, out.q[0], out.ls[0]);
+  if (branch >= 0 || W == 1) {
+    // One branch: the narrowest SIMD packet (its masks are native, where a scalar lane's are
+    // emulated), the pose in every lane; a scalar lane where there is no SIMD.
+    using Narrow = Pack<T, typename Eigen::internal::find_best_packet<T, 1>::type>;
+    using Lane = std::conditional_t<(Narrow::size > 1), Narrow, One>;
+    constexpr int L = Lane::size;
+    PoseIn<T, typename Lane::Packet> Xl;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) Xl.R[r][c] = Lane::all(R[3 * r + c]);
+    Xl.p = {Lane::all(p[0]), Lane::all(p[1]), Lane::all(p[2])};
+    for (int b = branch < 0 ? 0 : branch; b < (branch < 0 ? M : branch + 1); ++b) {
+      SolutionsOut<T, typename Lane::Packet, 1, N> out;
+      solver.solve_branch_lanes(Xl, Lane::all(T(b)), out);
+      alignas(64) std::array<T, L> v;
+      const int row = branch < 0 ? b : 0;
+      for (int k = 0; k < N; ++k) out.q[0][k].store(v.data()), Q[N * row + k] = good ? v[0] : nan;
+      out.ls[0].store(v.data());
+      is_ls[row] = !good || v[0] != T(0);
+    }
+    return;
+  }
+  PoseIn<T> Xs;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Xs.R[r][c] = SIMD::all(R[3 * r + c]);
+  Xs.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
+  for (int first = 0; first < M; first += W) {
+    alignas(64) std::array<T, W> b;
+    for (int l = 0; l < W; ++l) b[l] = T(std::min(first + l, M - 1));
+    SolutionsOut<T, typename SIMD::Packet, 1, N> out;
+    solver.solve_branch_lanes(Xs, SIMD::load(b.data()), out);
+    alignas(64) std::array<std::array<T, W>, N> q;
+    alignas(64) std::array<T, W> ls;
+    for (int k = 0; k < N; ++k) out.q[0][k].store(q[k].data());
+    out.ls[0].store(ls.data());
+    for (int l = 0; l < W && first + l < M; ++l) {
+      for (int k = 0; k < N; ++k) Q[N * (first + l) + k] = good ? q[k][l] : nan;
+      is_ls[first + l] = !good || ls[l] != T(0);
+    }
   }
 }
 

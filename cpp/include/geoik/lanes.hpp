@@ -3,7 +3,11 @@
 /// comparisons (masks) and select that branch-free solvers need.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "geoik/types.hpp"
 
@@ -63,6 +67,26 @@ template <typename T, typename P> Pack<T, P> abs(Pack<T, P> a) { return {Eigen::
 template <typename T, typename P> Pack<T, P> min(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmin(a.v, b.v)}; }
 template <typename T, typename P> Pack<T, P> max(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmax(a.v, b.v)}; }
 
+/// a * b + c, fused (one rounding) where the target has FMA: explicitly, in the scalar lane
+/// as in the SIMD ones, so that both round alike (the compiler contracts nothing itself,
+/// -ffp-contract=off).
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> madd(Pack<T, P> a, Pack<T, P> b, Pack<T, P> c) {
+  if constexpr (Pack<T, P>::size == 1) {
+#ifdef __FMA__
+    return {std::fma(a.v, b.v, c.v)};
+#else
+    return {a.v * b.v + c.v};
+#endif
+  } else {
+    return {Eigen::internal::pmadd(a.v, b.v, c.v)};
+  }
+}
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> madd(T a, Pack<T, P> b, Pack<T, P> c) {
+  return madd(Pack<T, P>::all(a), b, c);
+}
+
 /// Masks: all bits set in a lane where the comparison holds.
 template <typename T, typename P> Pack<T, P> less(Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pcmp_lt(a.v, b.v)};
@@ -81,6 +105,46 @@ template <typename T, typename P> Pack<T, P> select(Pack<T, P> mask, Pack<T, P> 
   return {Eigen::internal::pselect(mask.v, a.v, b.v)};
 }
 template <typename T, typename P> bool any(Pack<T, P> mask) { return Eigen::internal::predux_any(mask.v); }
+
+namespace detail {
+template <typename T> using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+template <typename T> Bits<T> bits(T x) {
+  Bits<T> b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+template <typename T> T from_bits(Bits<T> b) {
+  T x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+}  // namespace detail
+
+/// One scalar lane (P = T): the same masks as a SIMD lane (all bits set, a NaN, or zero), made
+/// and read with floating-point comparisons so they stay in floating-point registers (a mask
+/// is set exactly when it is not equal to itself); Eigen's generic scalar versions go byte by
+/// byte through integer registers.
+template <typename T> EIGEN_STRONG_INLINE T mask_of(bool b) {
+  return b ? detail::from_bits<T>(~detail::Bits<T>(0)) : T(0);
+}
+template <typename T> EIGEN_STRONG_INLINE bool is_set(T m) { return m != m; }
+template <typename T> EIGEN_STRONG_INLINE Pack<T, T> less(Pack<T, T> a, Pack<T, T> b) {
+  return {mask_of<T>(a.v < b.v)};
+}
+template <typename T> EIGEN_STRONG_INLINE Pack<T, T> less_equal(Pack<T, T> a, Pack<T, T> b) {
+  return {mask_of<T>(a.v <= b.v)};
+}
+template <typename T> EIGEN_STRONG_INLINE Pack<T, T> operator&(Pack<T, T> a, Pack<T, T> b) {
+  return {mask_of<T>(is_set(a.v) && is_set(b.v))};
+}
+template <typename T> EIGEN_STRONG_INLINE Pack<T, T> operator|(Pack<T, T> a, Pack<T, T> b) {
+  return {mask_of<T>(is_set(a.v) || is_set(b.v))};
+}
+template <typename T>
+EIGEN_STRONG_INLINE Pack<T, T> select(Pack<T, T> mask, Pack<T, T> a, Pack<T, T> b) {
+  return is_set(mask.v) ? a : b;
+}
+template <typename T> EIGEN_STRONG_INLINE bool any(Pack<T, T> mask) { return is_set(mask.v); }
 
 /// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
 /// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
@@ -107,20 +171,40 @@ template <typename T, typename P> V3<T, P> operator-(const V3<T, P>& a, const V3
 template <typename T, typename P> V3<T, P> operator*(Pack<T, P> s, const V3<T, P>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
-template <typename T, typename P> Pack<T, P> dot(const V3<T, P>& a, const V3<T, P>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> dot(const V3<T, P>& a, const V3<T, P>& b) {
+  return madd(a.x, b.x, madd(a.y, b.y, a.z * b.z));
 }
 /// Dot and cross with a vector that is the same in every lane (a robot constant).
-template <typename T, typename P> Pack<T, P> dot(const Vec3<T>& a, const V3<T, P>& b) {
-  return a.x() * b.x + a.y() * b.y + a.z() * b.z;
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> dot(const Vec3<T>& a, const V3<T, P>& b) {
+  return madd(a.x(), b.x, madd(a.y(), b.y, a.z() * b.z));
 }
-template <typename T, typename P> V3<T, P> cross(const Vec3<T>& a, const V3<T, P>& b) {
-  return {a.y() * b.z - a.z() * b.y, a.z() * b.x - a.x() * b.z, a.x() * b.y - a.y() * b.x};
+template <typename T, typename P>
+EIGEN_STRONG_INLINE V3<T, P> cross(const Vec3<T>& a, const V3<T, P>& b) {
+  return {madd(a.y(), b.z, -(a.z() * b.y)), madd(a.z(), b.x, -(a.x() * b.z)),
+          madd(a.x(), b.y, -(a.y() * b.x))};
 }
-template <typename T, typename P> V3<T, P> cross(const V3<T, P>& a, const V3<T, P>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+template <typename T, typename P>
+EIGEN_STRONG_INLINE V3<T, P> cross(const V3<T, P>& a, const V3<T, P>& b) {
+  return {madd(a.y, b.z, -(a.z * b.y)), madd(a.z, b.x, -(a.x * b.z)), madd(a.x, b.y, -(a.y * b.x))};
 }
 template <typename T, typename P> Pack<T, P> squared_norm(const V3<T, P>& a) { return dot(a, a); }
+
+/// A tool pose per lane: R_0T by rows, p_0T.
+template <typename T, typename P = typename Pack<T>::Packet> struct PoseIn {
+  Pack<T, P> R[3][3];
+  V3<T, P> p;
+};
+
+/// The same pose in every lane.
+template <typename T, typename P> PoseIn<T, P> broadcast(const Mat3<T>& R, const Vec3<T>& p) {
+  PoseIn<T, P> X;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X.R[r][c] = Pack<T, P>::all(R(r, c));
+  X.p = V3<T, P>::all(p);
+  return X;
+}
 
 /// (cos, sin) of one angle per lane.
 template <typename T, typename P = typename Pack<T>::Packet> struct CS {
@@ -129,7 +213,8 @@ template <typename T, typename P = typename Pack<T>::Packet> struct CS {
 };
 
 /// The unit pair in the direction (x, y), or (1, 0) where x = y = 0 (atan2(0, 0) = 0).
-template <typename T, typename P> CS<T, P> unit_pair(Pack<T, P> x, Pack<T, P> y) {
+template <typename T, typename P>
+EIGEN_STRONG_INLINE CS<T, P> unit_pair(Pack<T, P> x, Pack<T, P> y) {
   const Pack<T, P> n2 = x * x + y * y;
   const Pack<T, P> zero = Pack<T, P>::all(T(0));
   const Pack<T, P> ok = less(zero, n2);
@@ -138,14 +223,16 @@ template <typename T, typename P> CS<T, P> unit_pair(Pack<T, P> x, Pack<T, P> y)
 }
 
 /// R(k, theta) v by Rodrigues' formula, k the same unit vector in every lane.
-template <typename T, typename P> V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const V3<T, P>& v) {
+template <typename T, typename P>
+EIGEN_STRONG_INLINE V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const V3<T, P>& v) {
   const V3<T, P> kxv = cross(k, v);
   const Pack<T, P> w = (T(1) - a.c) * dot(k, v);
-  return {a.c * v.x + a.s * kxv.x + w * k.x(), a.c * v.y + a.s * kxv.y + w * k.y(),
-          a.c * v.z + a.s * kxv.z + w * k.z()};
+  return {madd(a.c, v.x, madd(a.s, kxv.x, w * k.x())), madd(a.c, v.y, madd(a.s, kxv.y, w * k.y())),
+          madd(a.c, v.z, madd(a.s, kxv.z, w * k.z()))};
 }
 /// The same with a constant vector v.
-template <typename T, typename P> V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const Vec3<T>& v) {
+template <typename T, typename P>
+EIGEN_STRONG_INLINE V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const Vec3<T>& v) {
   return rotate(k, a, V3<T, P>::all(v));
 }
 

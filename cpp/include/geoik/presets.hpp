@@ -32,7 +32,7 @@ inline constexpr std::array<URDH, 11> ur_models = {{
 }};
 
 /// The UR-form POE kinematics of a UR arm, written out exactly (no cos(pi/2) rounding):
-/// what dh_to_kin followed by to_ur_form gives for UR's DH. Base = UR's "Base" frame, tool =
+/// what dh_to_kin followed by URFamily::form gives for UR's DH. Base = UR's "Base" frame, tool =
 /// the flange (DH frame 6, ROS tool0):
 ///   H = [ez, -ey, -ey, -ey, -ez, -ey],
 ///   P = [d1 ez, 0, a2 ex, a3 ex, -d4 ey - d5 ez, 0, -d6 ey],   R_6T = R(ex, pi/2).

@@ -28,11 +28,13 @@ namespace lanes {
 /// R_0T R^T, angle / (2 s) times its axis term; near zero, where a refinement spends its
 /// last steps, by the series of asin(s) / (2 s), whose next term (5 s^6 / 224) is below 1e-25.
 template <typename T, typename P>
-void pose_error(const PoseLanes<T, P>& X, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
-                std::array<Pack<T, P>, 6>& e) {
+void pose_error(const PoseLanes<T, P>& X, const PoseIn<T, P>& target, std::array<Pack<T, P>, 6>& e) {
   using Pk = Pack<T, P>;
   // E(a, b) = R_0T.row(a) . X.R.row(b)
-  const auto E = [&](int a, int b) { return dot(Vec3<T>(R_0T.row(a).transpose()), X.R.row[b]); };
+  const auto E = [&](int a, int b) {
+    return target.R[a][0] * X.R.row[b].x + target.R[a][1] * X.R.row[b].y +
+           target.R[a][2] * X.R.row[b].z;
+  };
   const V3<T, P> w{E(2, 1) - E(1, 2), E(0, 2) - E(2, 0), E(1, 0) - E(0, 1)};
   const Pk s2 = T(0.25) * squared_norm(w);  // s^2, s = |w| / 2 = sin(angle)
   const Pk s = sqrt(s2), c = T(0.5) * (E(0, 0) + E(1, 1) + E(2, 2) - T(1));
@@ -42,8 +44,15 @@ void pose_error(const PoseLanes<T, P>& X, const Mat3<T>& R_0T, const Vec3<T>& p_
   const Pk general = select(positive, atan2(s, c) /
                                          (T(2) * select(positive, s, Pk::all(T(1)))), half);
   const Pk scale = select(less(zero, c) & less(s2, Pk::all(T(1e-8))), series, general);
-  e[0] = p_0T.x() - X.p.x, e[1] = p_0T.y() - X.p.y, e[2] = p_0T.z() - X.p.z;
+  e[0] = target.p.x - X.p.x, e[1] = target.p.y - X.p.y, e[2] = target.p.z - X.p.z;
   e[3] = scale * w.x, e[4] = scale * w.y, e[5] = scale * w.z;
+}
+
+/// pose_error against one target pose in every lane.
+template <typename T, typename P>
+void pose_error(const PoseLanes<T, P>& X, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                std::array<Pack<T, P>, 6>& e) {
+  pose_error(X, broadcast<T, P>(R_0T, p_0T), e);
 }
 
 template <typename T, typename P> Pack<T, P> squared_norm6(const std::array<Pack<T, P>, 6>& e) {
@@ -73,7 +82,7 @@ template <typename T, typename P = typename Pack<T>::Packet> struct RefinementLa
 /// (their values kept by select) until every lane is. The start should be near: this keeps
 /// its branch. 6 joints; no heap allocation.
 template <typename T, typename P>
-RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& target,
                           Joints<T, P> q, Pack<T, P> max_iterations, T tol_p, T tol_R) {
   using Pk = Pack<T, P>;
   using E6 = std::array<Pk, 6>;
@@ -81,7 +90,7 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, cons
   const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
   const auto evaluate = [&](const Joints<T, P>& x, E6& e, J6& J) {
     const FramesLanes<T, P> f = frames(kin, x);
-    pose_error(f.tool, R_0T, p_0T, e);
+    pose_error(f.tool, target, e);
     for (int i = 0; i < 6; ++i) {
       const V3<T, P> v = cross(f.h[i], f.tool.p - f.o[i]);
       J[0][i] = v.x, J[1][i] = v.y, J[2][i] = v.z;
@@ -153,6 +162,13 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, cons
   }
   return {q, sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]),
           sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]), it, done(e)};
+}
+
+/// refine towards one target pose in every lane (the near-family solver's branches).
+template <typename T, typename P>
+RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
+                             const Joints<T, P>& q, Pack<T, P> max_iterations, T tol_p, T tol_R) {
+  return refine(kin, broadcast<T, P>(R_0T, p_0T), q, max_iterations, tol_p, tol_R);
 }
 
 }  // namespace lanes

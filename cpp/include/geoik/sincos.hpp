@@ -55,12 +55,9 @@ Packet horner_tail(const Packet& z, const Coefficients& c) {
 /// |r| <= pi/4 keeps its relative precision even next to a multiple of pi/2. Quadrant by
 /// m = k mod 4 in [-2, 2]: odd m swaps sin and cos, and the signs follow from m.
 /// NaN gives NaN; infinite inputs are not supported.
-template <typename T>
-EIGEN_STRONG_INLINE void sincos_packet(const typename Eigen::internal::packet_traits<T>::type& x,
-                   typename Eigen::internal::packet_traits<T>::type& sin_x,
-                   typename Eigen::internal::packet_traits<T>::type& cos_x) {
+template <typename T, typename Packet = typename Eigen::internal::packet_traits<T>::type>
+EIGEN_STRONG_INLINE void sincos_packet(const Packet& x, Packet& sin_x, Packet& cos_x) {
   using namespace Eigen::internal;
-  using Packet = typename packet_traits<T>::type;
   using S = detail::SinCosSeries<T>;
   const Packet magic = pset1<Packet>(S::round_magic);
   const Packet k = psub(padd(pmul(x, pset1<Packet>(T(0.63661977236758134307553505349005745L))),

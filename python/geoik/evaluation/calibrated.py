@@ -14,7 +14,7 @@ import numpy as np
 from .. import metrics
 from ..presets import perturbed_dh
 from ..metrics import wrapped
-from ..robot import Robot
+from ..arm import Robot
 from . import posesets
 from .rules import SUCCESS_TOL, VALID_TOL, summary
 
@@ -46,10 +46,11 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
     """geoik on CALIBRATIONS calibrated copies of the preset `name`, n random poses each (and
     n_sets per singular set): a JSON-ready dict."""
     rng = np.random.default_rng(seed)
-    parts, sets, nominal_pos, nominal_ori, seconds = [], {}, [], [], []
+    parts, sets, nominal_pos, nominal_ori, seconds, sizes = [], {}, [], [], [], []
     lm = {"converged": [], "seconds": [], "iterations": []}
     for _ in range(CALIBRATIONS):
         robot = Robot.from_dh(*perturbed_dh(name, rng))
+        sizes.append(robot.size)  # the refinement's position tolerance is 1e-12 of it
         q = rng.uniform(-np.pi, np.pi, (n, 6))
         R, p = robot.fk(q)
         part, sec = _solve(robot, R, p, q)
@@ -96,6 +97,7 @@ def calibrated(name="ur5e", n=2000, n_sets=300, seed=0):
     return {
         "robot": name, "calibrations": CALIBRATIONS,
         "perturbation": {"alpha_deg": 0.2, "length_m": 2e-3, "theta_deg": 0.1},
+        "sizes_m": [float(x) for x in sizes],
         "geoik": {**merged(parts), "python_ns_per_pose": float(np.median(seconds) * 1e9)},
         "nominal_analytic": {"position": summary(np.concatenate(nominal_pos)),
                              "orientation": summary(np.concatenate(nominal_ori))},

@@ -205,7 +205,7 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     stage("timing: C++ microbenchmark" if exe else "timing: C++ microbenchmark not built")
     if exe:
         times, context = microbench.run(exe, bench_repetitions, bench_min_time)
-        results["timing_cpp"] = {"executable": exe, "ns": times,
+        results["timing_cpp"] = {"executable": os.path.relpath(exe), "ns": times,
                                  "measures": {k: microbench.measures(k) for k in times},
                                  "context": {k: context.get(k) for k in (
                                      "host_name", "num_cpus", "mhz_per_cpu",

@@ -16,14 +16,16 @@ MEASURES = {
     "BM_sp3": "sp3, one subproblem",
     "BM_sp4": "sp4, one subproblem",
     "BM_fwdkin": "fwdkin, one joint vector",
-    "BM_ur_ik": "URSolver::solve, one pose, all 8 solutions",
-    "BM_ur_ik_stack": "URStackSolver::solve (SIMD) on a stack of 1024 poses, all 8 solutions; "
-                      "per pose",
+    "BM_fk_plain": "the yardstick: the same arm's FK in plain C++ (arrays, glibc sin and cos), "
+                   "one joint vector",
+    "BM_ur_ik": "URSolver::solve, one pose, all 8 solutions (its branches on SIMD lanes)",
+    "BM_ur_ik_stack": "URSolver::solve(n, ...) (SIMD, one pose a lane) on a stack of 1024 poses, "
+                      "all 8 solutions; per pose",
     "BM_ur_ik_branch": "URSolver::solve_branch, one pose, one branch",
-    "BM_ur_ik_branch_stack": "URStackSolver::solve_branch (SIMD) on a stack of 1024 poses, one "
-                             "branch; per pose",
-    "BM_ur_ik_calibrated": "CalibratedURSolver<double>, one pose of a calibrated UR5e, all 8 "
-                           "refined to 1e-12",
+    "BM_ur_ik_branch_stack": "URSolver::solve(n, ..., branch) (SIMD) on a stack of 1024 poses, "
+                             "one branch; per pose",
+    "BM_ur_ik_calibrated": "NearFamilySolver<URFamily, double>, one pose of a calibrated UR5e, "
+                           "all 8 refined to 1e-12 of its size",
 }
 
 

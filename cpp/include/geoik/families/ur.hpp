@@ -15,6 +15,8 @@
 #include "geoik/kinematics.hpp"
 #include "geoik/lane_io.hpp"
 #include "geoik/lanes.hpp"
+#include "geoik/presets.hpp"
+#include "geoik/refine.hpp"
 #include "geoik/solution_set.hpp"
 
 namespace geoik {
@@ -31,7 +33,7 @@ template <typename T> Vec3<T> perpendicular(const Vec3<T>& h) {
 /// Inverse kinematics of a UR-style arm: every q with fwdkin(kin, q) = (R_0T, p_0T).
 /// URSolver holds what does not depend on the pose; ur_ik(kin, R, p) builds one and solves.
 ///
-/// Preconditions (UR form, see to_ur_form): h2 = h3 = h4, p_12 = p_56 = 0.
+/// Preconditions (UR form, see URFamily::form): h2 = h3 = h4, p_12 = p_56 = 0.
 /// With R_06 = R_0T R_6T^T and p_06 = p_0T - p_01 - R_06 p_6T, projecting onto h2 removes
 /// q2, q3, q4 (h2^T R_12 = h2^T R_23 = h2^T R_34 = h2^T), and each joint follows from one
 /// subproblem (the seed's "Inverse Kinematics"):
@@ -115,9 +117,11 @@ template <typename T> class URSolver {
     // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
     r_mid2_ = p_23_.squaredNorm() + p_34_.squaredNorm() + T(2) * h2_.dot(p_23_) * h2_.dot(p_34_);
     h2xp45_ = h2_.cross(p_45_);
-    T size = T(0);
-    for (int i = 1; i < 7; ++i) size += kin.P.col(i).norm();
-    far_ = T(1e6) * std::max(size, std::numeric_limits<T>::min());
+    user_ = kin;  // the input's joint senses, for the polish below
+    for (int j = 0; j < 6; ++j) user_.H.col(j) *= sign[j];
+    const T size = arm_size(kin);
+    far_ = T(1e6) * size;
+    polish_tol_p_ = refine_tol<T>() * size;
   }
 
   const Kinematics<T>& kin() const { return kin_; }
@@ -162,6 +166,7 @@ template <typename T> class URSolver {
     for (int i = 0; i < 8; ++i) {
       const int b1 = i >> 2, i15 = i >> 1;
       assemble(a[b1], a[2 + i15], a[6 + i15], a[10 + i15], a[14 + i], a[22 + i], out.q[i]);
+      polish(X, out.q[i], out.ls[i]);
     }
   }
 
@@ -187,10 +192,48 @@ template <typename T> class URSolver {
                 [&](int, Pk ls) { out.ls[0] = ls; });
     lanes::atan2_lanes(y, x, a);
     assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
+    polish(X, out.q[0], out.ls[0]);
   }
 
  private:
   static std::array<T, 6> unit_signs() { return {1, 1, 1, 1, 1, 1}; }
+
+  /// Next to the wrist singularity (|sin q5| < 1e-4) q14 is fixed by the orientation only to
+  /// eps / |sin q5| while the position needs it far better: with the elbow nearly stretched,
+  /// q5 = 1e-12 left 8-18% of reachable poses without an exact row. Such a row, if flagged,
+  /// is refined on the arm (Levenberg-Marquardt, refine.hpp) from the closed form's answer:
+  /// converged, it is exact; otherwise the refined answer is kept where it is nearer the
+  /// pose (a least-squares answer that stays near-optimal beside the singularity). Other
+  /// lanes are left as they are; rare, so it costs nothing on ordinary poses.
+  template <typename P>
+  EIGEN_STRONG_INLINE void polish(const lanes::PoseIn<T, P>& X, lanes::Pack<T, P> (&q)[6],
+                                  lanes::Pack<T, P>& ls) const {
+    using Pk = lanes::Pack<T, P>;
+    if (!lanes::any(ls)) return;
+    const Pk band = Pk::all(T(1e-4)), q5 = lanes::abs(q[4]);
+    const Pk want = ls & (lanes::less(q5, band) | lanes::less(Pk::all(pi<T>() - T(1e-4)), q5)) &
+                    lanes::finite(X);
+    if (lanes::any(want)) polish_lanes(X, want, q, ls);
+  }
+  /// The refinement itself, out of line: inlined eight times into the chain it doubled the
+  /// solve's code and cost 30% of its time on poses that never need it.
+  template <typename P>
+  EIGEN_DONT_INLINE void polish_lanes(const lanes::PoseIn<T, P>& X, lanes::Pack<T, P> want,
+                                      lanes::Pack<T, P> (&q)[6], lanes::Pack<T, P>& ls) const {
+    using Pk = lanes::Pack<T, P>;
+    lanes::Joints<T, P> start;
+    for (int j = 0; j < 6; ++j) start[j] = q[j];
+    const Pk budget = lanes::select(want, Pk::all(T(30)), Pk::all(T(0)));
+    std::array<Pk, 6> e0;
+    lanes::pose_error(lanes::frames(user_, start).tool, X, e0);
+    const lanes::RefinementLanes<T, P> r =
+        lanes::refine(user_, X, start, budget, polish_tol_p_, refine_tol<T>());
+    std::array<Pk, 6> e1;
+    lanes::pose_error(lanes::frames(user_, r.q).tool, X, e1);
+    const Pk take = want & lanes::less(lanes::squared_norm6(e1), lanes::squared_norm6(e0));
+    for (int j = 0; j < 6; ++j) q[j] = lanes::select(take, lanes::wrap_to_pi(r.q[j]), q[j]);
+    ls = lanes::select(take & r.converged, Pk::all(T(0)), ls);
+  }
 
   template <typename P>
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q5, lanes::Pack<T, P> q14,
@@ -249,9 +292,9 @@ template <typename T> class URSolver {
     using Pk = lanes::Pack<T, P>;
     const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
     const Pk near = lanes::less_equal(zero, cos_phi);  // nearer h2 than -h2
-    const Pk side = T(2) * (one + lanes::abs(cos_phi));
-    const Pk hav_phi = lanes::select(near, sin2_phi / side, T(0.5) * (one - cos_phi));
-    const Pk cos2_phi = lanes::select(near, T(0.5) * (one + cos_phi), sin2_phi / side);
+    const Pk t = sin2_phi / (T(2) * (one + lanes::abs(cos_phi)));  // the small one of the two
+    const Pk hav_phi = lanes::select(near, t, T(0.5) * (one - cos_phi));
+    const Pk cos2_phi = lanes::select(near, T(0.5) * (one + cos_phi), t);
     const Pk u = (hav_phi - hav5_min_) * hav5_scale_;   // sin^2(delta / 2)
     const Pk w = (cos2_phi - cos5_max_) * hav5_scale_;  // cos^2(delta / 2)
     const Pk tol = Pk::all(-hav5_tol_);
@@ -311,7 +354,7 @@ template <typename T> class URSolver {
     const Pk extent = lanes::max(lanes::max(lanes::abs(p_06.x), lanes::abs(p_06.y)),
                                  lanes::abs(p_06.z));
     const Pk far = lanes::less(Pk::all(far_), extent);
-    p_06 = lanes::select(far, far_ / lanes::select(far, extent, one), one) * p_06;
+    if (lanes::any(far)) p_06 = lanes::select(far, far_ / lanes::select(far, extent, one), one) * p_06;
     const V3 R_06_h6 = times(h6_), R_06_x6 = times(x6_);
 
     const Pk h1_p = lanes::dot(h1_, p_06);
@@ -376,11 +419,11 @@ template <typename T> class URSolver {
     }
   }
 
-  Kinematics<T> kin_;
+  Kinematics<T> kin_, user_;
   std::array<T, 6> sign_;
   Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_, h2xp45_;
   T eps_, fold_, b1_, h12_, c5_A_, s5_A_, hav5_min_, cos5_max_, hav5_scale_, hav5_tol_, a3_s_, a3_c_, b3_,
-      half_l2_, t3_, r_mid2_, far_;
+      half_l2_, t3_, r_mid2_, far_, polish_tol_p_;
 };
 
 /// How far q is from each of the three singularities of a UR-style arm, as signed measures
@@ -422,14 +465,20 @@ struct URFamily {
   /// The structure test: what a UR-style arm needs, and how far kin is from each.
   template <typename T> static std::array<Condition, 6> conditions(const Kinematics<T>& kin) {
     const double size = double(arm_size(kin));
-    const auto parallel = [&](int i, int j) { return double(axis_angle_sin(kin, i, j)); };
+    const auto parallel = [&](int i, int j) {  // the angle between the lines, in [0, pi/2]
+      const Vec3<T> a = kin.H.col(i), b = kin.H.col(j);
+      return double(std::atan2(a.cross(b).norm(), std::abs(a.dot(b))));
+    };
     const auto meet = [&](int i, int j) {  // parallel axes meet in no single point
       return axis_angle_sin(kin, i, j) <= T(near_gap) ? 1.0
                                                       : double(axis_distance(kin, i, j)) / size;
     };
     const auto apart = [&](int i, int j) {  // two parallel axes on one line: joints redundant
+      // Joint j's origin's distance from axis i (the common normal of two nearly parallel
+      // lines in one plane is far away and short, so it cannot tell them apart).
+      const Vec3<T> o = joint_origin(kin, j) - joint_origin(kin, i);
       return axis_angle_sin(kin, i, j) <= T(near_gap) &&
-                     double(axis_distance(kin, i, j)) / size <= 1e-9
+                     double(kin.H.col(i).cross(o).norm()) / size <= 1e-9
                  ? 1.0
                  : 0.0;
     };
@@ -513,6 +562,9 @@ struct URFamily {
     return {m.wrist, m.elbow, m.shoulder};
   }
   static constexpr int measure_count = 3;
+
+  /// An arm of the family, for the contract tests: the UR3e (robots::ur3e).
+  template <typename T> static Kinematics<T> example() { return robots::ur3e<T>(); }
   static constexpr std::array<std::pair<int, int>, 3> folds = {{{4, 0}, {2, 4}, {1, 2}}};
 };
 

@@ -89,6 +89,7 @@ class Robot:
                                              MAX_ITERATIONS, CORRECTIONS, SINGULAR_BAND,
                                              SAME_TOL, FOLD_NUDGE)
         self._ik_one = self._solver.ik_one
+        self._size = float(_core.arm_size(self.kin.H, self.kin.P))
         self.limits = lim.check(np.array([[-2 * np.pi, 2 * np.pi]] * kin.dof) if limits is None
                                 else limits, dof=kin.dof)
 
@@ -99,6 +100,12 @@ class Robot:
     @property
     def dof(self):
         return self.kin.dof
+
+    @property
+    def size(self):
+        """The arm's size (m): its link lengths added up, joint origins compacted
+        (geoik::arm_size). Every length tolerance is relative to it."""
+        return self._size
 
     @property
     def max_solutions(self):
@@ -126,6 +133,10 @@ class Robot:
         expanded with xacro first; prismatic joints, mimic joints and arms no family covers
         are refused with a ValueError naming what is wrong."""
         chain = load_chain(source, base_link, tip_link)
+        n = chain.H.shape[1]
+        if n not in (6, 7):
+            raise ValueError(f"the chain from {chain.base_link!r} to {chain.tip_link!r} has {n} "
+                             "revolute joints; geoik solves 6- and 7-joint arms")
         return Robot(Kinematics(chain.H, chain.P, chain.R_nT), limits=chain.limits,
                      name=name or chain.name)
 
@@ -261,9 +272,8 @@ class Robot:
     def _refine(self, R, p, Q):
         """refine_from for poses R (N, 3, 3), p (N, 3) already checked, starts Q (N, 6)."""
         k = self.kin
-        size = np.linalg.norm(k.P[:, 1:], axis=0).sum()
         Q = np.ascontiguousarray(Q, dtype=float).reshape(-1, 1, 6)
-        q, conv = _core.refine(k.H, k.P, k.R_6T, R, p, Q, REFINE_TOL * size, REFINE_TOL,
+        q, conv = _core.refine(k.H, k.P, k.R_6T, R, p, Q, REFINE_TOL * self.size, REFINE_TOL,
                                MAX_ITERATIONS)[:2]
         return q.reshape(-1, 6), conv.reshape(-1)
 
@@ -324,8 +334,8 @@ class Robot:
         seed = v.as_float_array(q_seed, "q_seed")
         leading = sol.q.shape[:-2]
         if seed.shape[-1:] != (self.dof,) or seed.shape[:-1] not in ((), leading):
-            raise ValueError(f"Expected `q_seed` to have shape ({self.dof},) or "
-                             f"{leading + (self.dof,)}, got {seed.shape}")
+            wanted = f"({self.dof},)" + (f" or {leading + (self.dof,)}" if leading else "")
+            raise ValueError(f"Expected `q_seed` to have shape {wanted}, got {seed.shape}")
         v.check_finite(seed, "q_seed")
         seed = np.broadcast_to(seed, leading + (self.dof,))
         Q = self._toward_seed(pose, sol, seed, metric, weights)
@@ -384,11 +394,13 @@ class Robot:
         return self._hooks
 
     def singular_measures(self, q):
-        """The family's signed singular measures of q (..., 6) on robot.nominal, each (...):
+        """The family's signed singular measures of q (..., dof) on robot.nominal, each (...):
         for the UR family (wrist, elbow, shoulder), zero at that singularity and changing
-        sign across it (ur_family.measures)."""
-        hooks = self._family_hooks("singular_measures")
+        sign across it (ur_family.measures); () for a family that defines none."""
         q, leading = v.stacked(q, "q", (self.dof,))
+        if self._hooks is None:
+            return ()
+        hooks = self._hooks
         return tuple(m.reshape(leading) for m in hooks.measures(self.nominal, q))
 
     def singularities(self, q, tol=1e-6):
@@ -397,6 +409,7 @@ class Robot:
         (sin <= tol), "shoulder": the wrist centre within tol metres of the plane of axes 1
         and 2}, each a (...) bool array. The default tol allows for IK answers at a fold,
         whose joints move as the square root of the pose's rounding."""
+        self._family_hooks("singularities")
         wrist, elbow, shoulder = (np.abs(m) <= tol for m in self.singular_measures(q))
         return {"wrist": wrist, "elbow": elbow, "shoulder": shoulder}
 
