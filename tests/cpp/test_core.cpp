@@ -163,14 +163,15 @@ template <typename T> void test_branches() {
 // in a stack of any length (SIMD lanes, the last pass padded) and one branch alone give the
 // same bits, with wrist-singular, unreachable, far and NaN poses mixed in (singular lanes
 // beside regular ones take the select paths both ways).
-template <typename T> void test_stack() {
-  const Kinematics<T> kin = robots::ur3e<T>();
-  const URSolver<T> solver(kin);
-  constexpr int W = lanes::Pack<T>::size;
+// Run on every registered family (its example arm), in float and double.
+template <typename F, typename T> void test_stack() {
+  const Kinematics<T> kin = F::template example<T>();
+  const auto solver = F::solver(kin);
+  constexpr int W = lanes::Pack<T>::size, M = F::max_solutions, D = F::dof;
   const int n = 8 * W + 3;
   std::mt19937 rng(29);
-  std::vector<T> R(9 * n), p(3 * n), Q(48 * n), Q1(48), Qb(6 * n);
-  std::unique_ptr<bool[]> ls(new bool[8 * n]), ls1(new bool[8]), lsb(new bool[n]);
+  std::vector<T> R(9 * n), p(3 * n), Q(M * D * n), Q1(M * D), Qb(D * n);
+  std::unique_ptr<bool[]> ls(new bool[M * n]), ls1(new bool[M]), lsb(new bool[n]);
   for (int i = 0; i < n; ++i) {
     Vec6<T> q = random_q<T>(rng);
     if (i % 5 == 1) q[4] = T(0);
@@ -185,31 +186,38 @@ template <typename T> void test_stack() {
   for (int start : {0, 1, W - 1}) {
     for (int len : {1, 2, W, W + 1, 3 * W + 2, n - start}) {
       if (start + len > n) continue;
-      solver.solve(len, R.data() + 9 * start, p.data() + 3 * start, Q.data(), ls.get());
+      lanes::solve_poses(solver, len, R.data() + 9 * start, p.data() + 3 * start, -1, Q.data(),
+                         ls.get());
       int differ = 0;
       for (int i = 0; i < len; ++i) {
         lanes::solve_pose(solver, R.data() + 9 * (start + i), p.data() + 3 * (start + i), -1,
                           Q1.data(), ls1.get());
-        for (int k = 0; k < 48; ++k) differ += !same(Q1[k], Q[48 * i + k]);
-        for (int j = 0; j < 8; ++j) differ += ls1[j] != ls[8 * i + j];
+        for (int k = 0; k < M * D; ++k) differ += !same(Q1[k], Q[M * D * i + k]);
+        for (int j = 0; j < M; ++j) differ += ls1[j] != ls[M * i + j];
       }
-      CHECK(differ == 0, "stack [%d, %d): %d values differ from the poses alone", start,
-            start + len, differ);
+      CHECK(differ == 0, "%s stack [%d, %d): %d values differ from the poses alone", F::name,
+            start, start + len, differ);
     }
   }
-  solver.solve(n, R.data(), p.data(), Q.data(), ls.get());
-  for (int b = 0; b < 8; ++b) {
-    solver.solve(n, R.data(), p.data(), Qb.data(), lsb.get(), b);
+  lanes::solve_poses(solver, n, R.data(), p.data(), -1, Q.data(), ls.get());
+  for (int b = 0; b < M; ++b) {
+    lanes::solve_poses(solver, n, R.data(), p.data(), b, Qb.data(), lsb.get());
     int differ = 0;
     for (int i = 0; i < n; ++i) {
-      differ += lsb[i] != ls[8 * i + b];
-      for (int k = 0; k < 6; ++k) differ += !same(Qb[6 * i + k], Q[48 * i + 6 * b + k]);
+      differ += lsb[i] != ls[M * i + b];
+      for (int k = 0; k < D; ++k) differ += !same(Qb[D * i + k], Q[M * D * i + D * b + k]);
+      lanes::solve_pose(solver, R.data() + 9 * i, p.data() + 3 * i, b, Q1.data(), ls1.get());
+      differ += ls1[0] != ls[M * i + b];
+      for (int k = 0; k < D; ++k) differ += !same(Q1[k], Q[M * D * i + D * b + k]);
     }
-    CHECK(differ == 0, "branch %d alone: %d values differ from the stack's solution", b, differ);
+    CHECK(differ == 0, "%s branch %d alone: %d values differ from the stack's solution", F::name,
+          b, differ);
   }
-  for (int j = 0; j < 8; ++j) {
-    CHECK(std::isnan(Q[48 * 5 + 6 * j]) && ls[8 * 5 + j], "NaN pose: solution %d", j);
-    CHECK(ls[8 * 9 + j] && Eigen::Map<const Vec6<T>>(&Q[48 * 9 + 6 * j]).allFinite(),
+  for (int j = 0; j < M; ++j) {
+    CHECK(std::isnan(Q[M * D * 5 + D * j]) && ls[M * 5 + j], "NaN pose: solution %d", j);
+    bool finite = true;
+    for (int k = 0; k < D; ++k) finite = finite && std::isfinite(Q[M * D * 9 + D * j + k]);
+    CHECK(ls[M * 9 + j] && finite,
           "a pose 1e30 away: solution %d must be finite and flagged least-squares", j);
   }
 }
@@ -513,8 +521,10 @@ int main() {
   test_zero_pose<float>(5e-3, 1e-5);
   test_nan<double>();
   test_nan<float>();
-  test_stack<double>();
-  test_stack<float>();
+  for_each_family([](auto family) {
+    test_stack<decltype(family), double>();
+    test_stack<decltype(family), float>();
+  });
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
   test_calibrated<float>(8e-6, 1e-3, 0.98);

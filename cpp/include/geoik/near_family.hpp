@@ -65,14 +65,23 @@ template <typename Family, typename T> class NearFamilySolver {
       : exact_(exact), nominal_kin_(nominal_kin), nominal_(Family::solver(nominal_kin)),
         opt_(options), size_(arm_size(exact)) {
     // The sides of each branch: fixed by the order in which the solver returns each
-    // subproblem's roots, so one regular pose tells them (tests/cpp checks this).
-    Vec6<T> q_regular;
-    q_regular << T(0.3), T(-1.0), T(1.0), T(-0.5), T(1.0), T(0.2);
-    const Pose<T> X = fwdkin(nominal_kin, q_regular);
-    const SolutionSet<Vec6<T>, M> Q = nominal_.solve(X.R, X.p);
-    for (int b = 0; b < M; ++b) {
-      const auto m = Family::measures(nominal_kin_, lanes::one_lane(Q[b]));
-      for (int k = 0; k < Family::measure_count; ++k) side_[b][k] = m[k].v;
+    // subproblem's roots, so regular poses tell them (tests/cpp checks this). One pose is not
+    // enough: there a branch may sit at a fold (an elbow measure of 0 on an AUBO i5), so each
+    // sign is taken from the exact solution, over a few poses, where the measure is largest.
+    const T q_regular[4][6] = {{T(0.3), T(-1.0), T(1.0), T(-0.5), T(1.0), T(0.2)},
+                               {T(-1.2), T(0.7), T(-1.9), T(2.1), T(-0.6), T(1.4)},
+                               {T(2.2), T(-2.4), T(0.6), T(1.1), T(2.0), T(-2.7)},
+                               {T(-0.4), T(1.8), T(2.3), T(-2.2), T(-1.7), T(0.8)}};
+    for (auto& s : side_) s.fill(T(0));
+    for (const auto& qr : q_regular) {
+      const Pose<T> X = fwdkin(nominal_kin, Vec6<T>(Eigen::Map<const Vec6<T>>(qr)));
+      const SolutionSet<Vec6<T>, M> Q = nominal_.solve(X.R, X.p);
+      for (int b = 0; b < M; ++b) {
+        if (Q.is_ls[b]) continue;
+        const auto m = Family::measures(nominal_kin_, lanes::one_lane(Q[b]));
+        for (int k = 0; k < Family::measure_count; ++k)
+          if (std::abs(m[k].v) > std::abs(side_[b][k])) side_[b][k] = m[k].v;
+      }
     }
   }
   explicit NearFamilySolver(const Kinematics<T>& exact, const NearOptions<T>& options = {})

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "geoik/family.hpp"
 #include "geoik/frames.hpp"
 #include "geoik/lane_math.hpp"
 
@@ -88,19 +89,23 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& targe
   using E6 = std::array<Pk, 6>;
   using J6 = std::array<std::array<Pk, 6>, 6>;  // J[row][column]
   const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+  // Positions in units of the arm's size, so that the steps, and where the iteration stops,
+  // are the same for an arm in metres and in millimetres.
+  const T unit = T(1) / arm_size(kin), tol_u = tol_p * unit;
   const auto evaluate = [&](const Joints<T, P>& x, E6& e, J6& J) {
     const FramesLanes<T, P> f = frames(kin, x);
     pose_error(f.tool, target, e);
+    for (int k = 0; k < 3; ++k) e[k] = e[k] * unit;
     for (int i = 0; i < 6; ++i) {
       const V3<T, P> v = cross(f.h[i], f.tool.p - f.o[i]);
-      J[0][i] = v.x, J[1][i] = v.y, J[2][i] = v.z;
+      J[0][i] = unit * v.x, J[1][i] = unit * v.y, J[2][i] = unit * v.z;
       J[3][i] = f.h[i].x, J[4][i] = f.h[i].y, J[5][i] = f.h[i].z;
     }
   };
   const auto done = [&](const E6& e) {
     const Pk p2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
     const Pk r2 = e[3] * e[3] + e[4] * e[4] + e[5] * e[5];
-    return less_equal(p2, Pk::all(tol_p * tol_p)) & less_equal(r2, Pk::all(tol_R * tol_R));
+    return less_equal(p2, Pk::all(tol_u * tol_u)) & less_equal(r2, Pk::all(tol_R * tol_R));
   };
   E6 e;
   J6 J;
@@ -160,7 +165,7 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& targe
     active = active & lnot(done(e)) & less(it, max_iterations) & less(slow, Pk::all(T(10))) &
              less_equal(lambda, Pk::all(T(1e10)));
   }
-  return {q, sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]),
+  return {q, sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) * (T(1) / unit),
           sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]), it, done(e)};
 }
 

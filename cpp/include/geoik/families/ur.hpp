@@ -559,7 +559,8 @@ struct URFamily {
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
                                                    const lanes::Joints<T, P>& q) {
     const URMeasures<T, P> m = ur_measures(nominal, q);
-    return {m.wrist, m.elbow, m.shoulder};
+    // The shoulder's distance over the arm's size, so the check's band is scale-free too.
+    return {m.wrist, m.elbow, m.shoulder * (T(1) / arm_size(nominal))};
   }
   static constexpr int measure_count = 3;
 

@@ -1,0 +1,157 @@
+"""The contract every solver family keeps, checked with the same assertions on every registered
+family (geoik.FAMILIES): each runs on the presets and the makers' URDF arms (geoik/data/urdf)
+that classify into it, exactly or nearly, and on a calibrated copy of one of them. A family
+added to the registry is picked up here once an arm of it exists.
+
+- FK -> IK -> FK: the generating q among the solutions not flagged; every such solution
+  reproduces its pose to 1e-12 (position relative to the arm's size).
+- Least-squares rows: a pose far beyond reach gets every row flagged, finite.
+- One pose alone, as a 4x4, inside stacks of any length at any position, and with any thread
+  count: the same bits.
+- One branch alone: the same bits as that branch of all (exact arms; on a near arm a branch
+  alone has no twin to be parted from, see NearFamilySolver).
+- Bad input: a clear ValueError, or with on_invalid="nan" NaN rows flagged and the other poses'
+  answers unchanged.
+float is the C++ tests' part (tests/cpp: the stack contract on every registered family).
+"""
+
+import glob
+import os
+
+import numpy as np
+import pytest
+
+import geoik
+from geoik.metrics import rotation_angle, wrapped
+
+URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
+
+
+def _arms():
+    """(label, Robot) of every preset and URDF arm a family solves, and one calibrated arm
+    per family (a preset's DH perturbed as factories leave it, where the family has DH)."""
+    arms = [(name, geoik.robot(name)) for name in ("ur3", "ur5e", "ur30")]
+    for path in sorted(glob.glob(os.path.join(URDF_DIR, "*.urdf"))):
+        try:
+            arms.append((os.path.basename(path)[:-5], geoik.Robot.from_urdf(path)))
+        except ValueError:
+            pass  # no family for it yet: the industrial-arms and every-6R issues
+    arms.append(("ur10e calibrated",
+                 geoik.Robot.from_dh(*geoik.perturbed_dh("ur10e", np.random.default_rng(3)))))
+    return arms
+
+
+ARMS = _arms()
+IDS = [f"{r.family.name}:{label}" for label, r in ARMS]
+
+
+def test_every_family_has_exact_and_near_arms():
+    for family in geoik.FAMILIES:
+        mine = [r for _, r in ARMS if r.family == family]
+        assert any(r.exact for r in mine) and any(not r.exact for r in mine), family.name
+
+
+def joints_within_limits(robot, rng, n):
+    lo = np.maximum(robot.limits[:, 0], -np.pi)
+    hi = np.minimum(robot.limits[:, 1], np.pi)
+    return rng.uniform(lo, hi, size=(n, robot.dof))
+
+
+def same_bits(a, b):
+    """Equal, NaN where NaN: the arrays' bytes are the same."""
+    return a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+@pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
+def test_round_trip(label, robot):
+    q = joints_within_limits(robot, np.random.default_rng(1), 1000)
+    R, p = robot.fk(q)
+    sol = robot.ik(R, p)
+    assert sol.q.shape == (1000, robot.max_solutions, robot.dof)
+    R_ik, p_ik = robot.fk(sol.q)
+    exact = ~sol.is_ls
+    assert np.isfinite(sol.q[exact]).all()
+    assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * robot.size
+    assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1e-12
+    found = np.where(exact, np.abs(wrapped(sol.q - q[:, None])).max(-1), np.inf).min(-1) < 1e-7
+    # Measured: 100% on every exact arm; 99.4-99.9% on the near ones, whose misses lie next
+    # to singularities (solutions no nominal branch leads to: the every-6R issue).
+    assert found.mean() >= (1.0 if robot.exact else 0.99), found.mean()
+
+
+@pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
+def test_least_squares_rows_beyond_reach(label, robot):
+    q = joints_within_limits(robot, np.random.default_rng(2), 50)
+    R, p = robot.fk(q)
+    base = robot.kin.P[:, 0]
+    far = base + 3 * robot.size * (p - base) / np.linalg.norm(p - base, axis=1)[:, None]
+    sol = robot.ik(R, far)
+    assert sol.is_ls.all() and np.isfinite(sol.q).all()
+    # A least-squares answer keeps what it can: no answer nearer the pose than the gap.
+    R_ik, p_ik = robot.fk(sol.q)
+    gap = np.linalg.norm(far - base, axis=1) - robot.size
+    assert (np.linalg.norm(p_ik - far[:, None], axis=-1).min(-1) >= gap - 1e-9).all()
+
+
+@pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
+def test_one_pose_stacks_and_tails_give_the_same_bits(label, robot):
+    rng = np.random.default_rng(3)
+    q = joints_within_limits(robot, rng, 60)
+    q[::7, 4] = 0.0  # wrist-singular poses among regular ones
+    R, p = robot.fk(q)
+    p[::11] *= 2.5  # and unreachable ones
+    one = [robot.ik(R[i], p[i]) for i in range(len(p))]
+    T = np.zeros((len(p), 4, 4))
+    T[:, :3, :3], T[:, :3, 3], T[:, 3, 3] = R, p, 1.0
+    for i in (0, 7, 11, 59):
+        alone = robot.ik(T[i])
+        assert same_bits(alone.q, one[i].q) and same_bits(alone.is_ls, one[i].is_ls)
+    for start in (0, 5):
+        for length in (1, 2, 7, 8, 9, 17, 33):
+            stack = robot.ik(R[start:start + length], p[start:start + length])
+            for k in range(length):
+                assert same_bits(stack.q[k], one[start + k].q), (start, length, k)
+                assert same_bits(stack.is_ls[k], one[start + k].is_ls), (start, length, k)
+
+
+@pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
+def test_threads_give_the_same_bits(label, robot):
+    n = 13000 if robot.exact else 200  # an exact stack of n poses splits into n // 4096 parts
+    R, p = robot.fk(joints_within_limits(robot, np.random.default_rng(4), n))
+    base = robot.ik(R, p, threads=1)
+    for threads in (2, 3):
+        other = robot.ik(R, p, threads=threads)
+        assert same_bits(other.q, base.q) and same_bits(other.is_ls, base.is_ls), threads
+
+
+@pytest.mark.parametrize("label, robot", [a for a in ARMS if a[1].exact],
+                         ids=[i for i, a in zip(IDS, ARMS) if a[1].exact])
+def test_one_branch_is_that_branch_of_all(label, robot):
+    R, p = robot.fk(joints_within_limits(robot, np.random.default_rng(5), 40))
+    every = robot.ik(R, p)
+    for b in range(robot.max_solutions):
+        stack = robot.ik(R, p, branch=b)
+        assert same_bits(stack.q, np.ascontiguousarray(every.q[:, b]))
+        assert same_bits(stack.is_ls, np.ascontiguousarray(every.is_ls[:, b]))
+        alone = robot.ik(R[3], p[3], branch=b)
+        assert same_bits(alone.q, every.q[3, b]) and alone.is_ls == every.is_ls[3, b]
+
+
+@pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
+def test_bad_input(label, robot):
+    R, p = robot.fk(joints_within_limits(robot, np.random.default_rng(6), 10))
+    sol = robot.ik(R, p)
+    bent = R.copy()
+    bent[4] *= 1.01
+    with pytest.raises(ValueError, match=r"R\[4\] is not a rotation matrix: max \|R\^T R - I\| = 0.0201"):
+        robot.ik(bent, p)
+    holed = p.copy()
+    holed[2, 1] = np.nan
+    with pytest.raises(ValueError, match=r"`p` must be finite, but p\[2, 1\] is nan"):
+        robot.ik(R, holed)
+    with pytest.raises(ValueError, match=r"`branch` must be an integer in \[0, "):
+        robot.ik(R, p, branch=robot.max_solutions)
+    out = robot.ik(bent, holed, on_invalid="nan")
+    bad = np.isin(np.arange(10), [2, 4])
+    assert np.isnan(out.q[bad]).all() and out.is_ls[bad].all() and (out.valid == ~bad).all()
+    assert same_bits(out.q[~bad], sol.q[~bad]) and same_bits(out.is_ls[~bad], sol.is_ls[~bad])
