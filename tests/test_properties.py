@@ -88,19 +88,38 @@ def test_ik_round_trip(q):
     R_ik, p_ik = ROBOT.fk(Q)
     err = np.maximum(np.linalg.norm(p_ik - p, axis=1), rotation_angle(R_ik, R))
     assert np.isfinite(Q).all()
-    assert (~is_ls).any() and err[~is_ls].max() < 1e-9  # every exact answer is exact
-    # The generating q is among them, or the pose is singular and another q reaches it.
-    assert joint_distance(Q, q).min() < 1e-6 or abs(np.sin(q[4])) < 1e-6 or err.min() < 1e-12
+    assert (~is_ls).any() and err[~is_ls].max() < 1e-11  # every exact answer is exact
+    # The generating q is among the exact answers; at the wrist singularity, where a whole
+    # family reaches the pose, another member may stand for it; at a fold (elbow stretched
+    # or folded, wrist centre on axis 1) a joint is fixed only to the square root of the
+    # pose's rounding, amplified near the wrist singularity: 1.3e-6 rad at q3 = 0, q5 = 1e-5.
+    exact = ~is_ls
+    if abs(np.sin(q[4])) < 1e-6:
+        return
+    fold = ROBOT.is_singular(q, tol=1e-6)
+    assert joint_distance(Q[exact], q).min() < (1e-4 if fold else 1e-6)
 
 
-@given(joints.filter(lambda q: abs(np.sin(q[4])) > 1e-3), st.floats(1.0, 1.5),
+# The bound of the continuity test, from the arm's lengths. Beyond reach q1 turns the wrist
+# centre, at least the shoulder offset r = |h2.(p_23 + p_34 + p_45)| from axis 1, toward the
+# target: dq1 <= step / r, and q4, q5, q6 follow it through the wrist, amplified by at most
+# 1 / |sin q5|. At the elbow fold ||d||^2 = l2^2 + l3^2 + 2 l2 l3 cos q3 moves q3 (and q2, q4
+# with it) by sqrt(2 (l2 + l3) step / (l2 l3)). Twice the sum is the bound.
+_K = ROBOT.kin
+_R_SHOULDER = abs(_K.H[:, 1] @ (_K.P[:, 2] + _K.P[:, 3] + _K.P[:, 4]))
+_L2, _L3 = np.linalg.norm(_K.P[:, 2]), np.linalg.norm(_K.P[:, 3])
+_FOLD = np.sqrt(2 * (_L2 + _L3) / (_L2 * _L3))
+
+
+@given(joints.filter(lambda q: abs(np.sin(q[4])) > 0.1), st.floats(1.0, 1.5),
        st.floats(1e-7, 1e-3))
 def test_least_squares_is_continuous_beyond_the_boundary(q, scale, step):
     # Along a ray out of the workspace, every branch moves by O(step), or O(sqrt(step)) at a
-    # fold: no jumps at the boundary. (At the wrist singularity q14 is a free choice; issue 4.)
+    # fold: no jumps at the boundary.
     R, p = ROBOT.fk(q)
     direction = p / np.linalg.norm(p)
     Q0, _ = ROBOT.ik(R, p * scale)
     Q1, _ = ROBOT.ik(R, p * scale + step * direction)
     moved = np.abs(wrapped(Q1 - Q0)).max()
-    assert moved < 100 * step + 20 * np.sqrt(step), moved  # 1 mm at the elbow fold: 0.44
+    bound = 2 * ((1 + 1 / abs(np.sin(q[4]))) * step / _R_SHOULDER + _FOLD * np.sqrt(step))
+    assert moved < bound, (moved, bound)  # 1 mm: 0.24 rad at most

@@ -59,12 +59,14 @@ def test_threads_argument_splits_a_stack_without_changing_it():
 def test_one_pose_fast_path_is_the_stack_path():
     # A float64 (3, 3), (3,) pose is solved without the NumPy checks; same answer, and
     # anything it declines (bad values, other dtypes, views) still gets the full treatment.
+    # The one-pose path runs the pose's 8 branches on SIMD lanes; the stack path one pose a
+    # lane: the same bits, pose by pose.
     R, p = ROBOT.fk(np.random.default_rng(15).uniform(-np.pi, np.pi, (200, 6)))
+    stacked = ROBOT.ik(R, p)
     for i in range(200):
         single = ROBOT.ik(R[i], p[i])
-        stacked = ROBOT.ik(R[i:i + 1], p[i:i + 1])
-        np.testing.assert_array_equal(single.q, stacked.q[0])
-        np.testing.assert_array_equal(single.is_ls, stacked.is_ls[0])
+        assert single.q.tobytes() == stacked.q[i].tobytes()
+        np.testing.assert_array_equal(single.is_ls, stacked.is_ls[i])
     wide = np.zeros((3, 6))
     wide[:, ::2] = R[0]
     np.testing.assert_array_equal(ROBOT.ik(wide[:, ::2], p[0]).q, ROBOT.ik(R[0], p[0]).q)

@@ -230,7 +230,7 @@ template <typename T> class URSolver {
         lanes::refine(user_, X, start, budget, polish_tol_p_, refine_tol<T>());
     std::array<Pk, 6> e1;
     lanes::pose_error(lanes::frames(user_, r.q).tool, X, e1);
-    const Pk take = want & lanes::less(lanes::squared_norm6(e1), lanes::squared_norm6(e0));
+    const Pk take = want & lanes::less_equal(lanes::squared_norm6(e1), lanes::squared_norm6(e0));
     for (int j = 0; j < 6; ++j) q[j] = lanes::select(take, lanes::wrap_to_pi(r.q[j]), q[j]);
     ls = lanes::select(take & r.converged, Pk::all(T(0)), ls);
   }
