@@ -7,9 +7,6 @@ target_link_libraries(geoik_test_core PRIVATE geoik::geoik)
 target_compile_definitions(geoik_test_core PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(geoik_test_core PRIVATE -UNDEBUG)
 target_compile_options(geoik_test_core PRIVATE -Wall -Wextra -Wdouble-promotion -Werror)
-# A SIMD packet type (__m256d ...) as a template argument drops its alignment attribute, which
-# GCC reports; the lanes code only ever holds packets by value, where that does not matter.
-target_compile_options(geoik_test_core PRIVATE -Wno-ignored-attributes)
 if(GEOIK_NATIVE)
   # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_*) as uninitialised once
   # inlined into our code: a false positive, kept as a warning.

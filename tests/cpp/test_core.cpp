@@ -11,6 +11,9 @@
 #include <random>
 #include <vector>
 
+// This file names packet types itself (lanes::Pack<double>): see lanes.hpp on the warning.
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+
 // Explicit instantiation compiles every template for both scalars, used or not.
 namespace geoik {
 template struct Kinematics<float>;

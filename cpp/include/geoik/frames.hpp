@@ -3,6 +3,14 @@
 /// type (lanes::frames); frames(kin, q) is its one-lane form.
 #pragma once
 
+// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
+// alignment attribute, which GCC reports at every use; packets are only held by value here,
+// where it does not matter.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+#endif
+
 #include <array>
 
 #include "geoik/kinematics.hpp"
@@ -88,3 +96,7 @@ template <typename T> Frames<T> frames(const Kinematics<T>& kin, const Vec6<T>& 
 }
 
 }  // namespace geoik
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

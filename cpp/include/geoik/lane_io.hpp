@@ -4,6 +4,14 @@
 /// go through the same operations and give the same bits.
 #pragma once
 
+// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
+// alignment attribute, which GCC reports at every use; packets are only held by value here,
+// where it does not matter.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -89,7 +97,10 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
 template <typename Solver, typename T>
 void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, bool* is_ls) {
   using One = Pack<T, T>;
-  using SIMD = Pack<T>;
+  // Every branch: 256-bit packets (4 doubles, 8 floats), two passes for the UR's 8. In a
+  // tight C++ loop one 512-bit pass is faster (350 against 390 ns), but a one-pose call
+  // from Python finds the 512-bit units cold: 1,136 ns a call against 759 with 256 bits.
+  using SIMD = Pack<T, typename Eigen::internal::find_best_packet<T, 32 / sizeof(T)>::type>;
   constexpr int M = Solver::max_solutions, N = Solver::dof, W = SIMD::size;
   PoseIn<T, T> X;
   for (int r = 0; r < 3; ++r)
@@ -118,7 +129,7 @@ void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, 
     }
     return;
   }
-  PoseIn<T> Xs;
+  PoseIn<T, typename SIMD::Packet> Xs;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) Xs.R[r][c] = SIMD::all(R[3 * r + c]);
   Xs.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
@@ -140,3 +151,7 @@ void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, 
 
 }  // namespace lanes
 }  // namespace geoik
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

@@ -5,6 +5,14 @@
 /// family: the family gives its nearest model, its solver, its branch measures and folds.
 #pragma once
 
+// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
+// alignment attribute, which GCC reports at every use; packets are only held by value here,
+// where it does not matter.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+#endif
+
 #include <array>
 #include <cmath>
 #include <utility>
@@ -301,3 +309,7 @@ template <typename Family, typename T> class NearFamilySolver {
 };
 
 }  // namespace geoik
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif

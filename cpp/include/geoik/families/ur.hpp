@@ -5,6 +5,14 @@
 /// apart. The worked example of docs/architecture.md.
 #pragma once
 
+// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
+// alignment attribute, which GCC reports at every use; packets are only held by value here,
+// where it does not matter.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -580,3 +588,7 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
   return URSolver<T>(kin).solve(R_0T, p_0T);
 }
 }  // namespace geoik
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
