@@ -3,13 +3,7 @@
 /// type (lanes::frames); frames(kin, q) is its one-lane form.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <array>
 
@@ -97,6 +91,4 @@ template <typename T> Frames<T> frames(const Kinematics<T>& kin, const Vec6<T>& 
 
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"

@@ -4,13 +4,7 @@
 /// go through the same operations and give the same bits.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <algorithm>
 #include <array>
@@ -152,6 +146,4 @@ void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, 
 }  // namespace lanes
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"

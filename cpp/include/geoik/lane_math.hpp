@@ -3,13 +3,7 @@
 /// in a stack: the kernels are lane-wise, and their fused multiply-adds exist only there.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <array>
 #include <cstddef>
@@ -73,6 +67,4 @@ void sincos_lanes(const std::array<Pack<T, P>, K>& x, std::array<CS<T, P>, K>& c
 }  // namespace lanes
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"

@@ -3,13 +3,7 @@
 /// comparisons (masks) and select that branch-free solvers need.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <cmath>
 #include <cstdint>
@@ -247,6 +241,4 @@ EIGEN_STRONG_INLINE V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const V
 }  // namespace lanes
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"

@@ -5,13 +5,7 @@
 /// family: the family gives its nearest model, its solver, its branch measures and folds.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <array>
 #include <cmath>
@@ -310,6 +304,4 @@ template <typename Family, typename T> class NearFamilySolver {
 
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"

@@ -5,13 +5,7 @@
 /// apart. The worked example of docs/architecture.md.
 #pragma once
 
-// A SIMD packet type as a template argument (lanes::Pack<T, __m512d>) drops the type's
-// alignment attribute, which GCC reports at every use; packets are only held by value here,
-// where it does not matter.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-#endif
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <algorithm>
 #include <array>
@@ -589,6 +583,4 @@ SolutionSet<Vec6<T>, 8> ur_ik(const Kinematics<T>& kin, const Mat3<T>& R_0T,
 }
 }  // namespace geoik
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "geoik/detail/warnings_pop.hpp"
