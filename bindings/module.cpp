@@ -472,6 +472,38 @@ PYBIND11_MODULE(_core, m) {
     return out;
   }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"));
 
+  m.def("closest", [](const Array& Q, const py::array_t<bool, py::array::c_style | py::array::forcecast>& is_ls,
+                      const Array& seed, const Array& limits, const std::string& metric,
+                      const Array& weights) {
+    // ik_closest's choice for n poses (geoik::closest): Q (n, M, dof), is_ls (n, M), seed
+    // (n, dof), limits (dof, 2), weights (dof,) -> q (n, dof), is_ls, branch, distance (n,).
+    require_shape(Q, {-1, -1, 6}, "Q");
+    const py::ssize_t n = Q.shape(0), M = Q.shape(1);
+    require_shape(seed, {n, 6}, "seed");
+    require_shape(limits, {6, 2}, "limits");
+    require_shape(weights, {6}, "weights");
+    if (is_ls.ndim() != 2 || is_ls.shape(0) != n || is_ls.shape(1) != M)
+      throw py::value_error("_core: bad shape for `is_ls`");
+    const JointMetric m = metric == "l1" ? JointMetric::l1
+                          : metric == "linf" ? JointMetric::linf : JointMetric::l2;
+    Vec6d lower, upper;
+    for (int j = 0; j < 6; ++j) lower[j] = limits.at(j, 0), upper[j] = limits.at(j, 1);
+    const Vec6d w(weights.data());
+    Array q({n, py::ssize_t(6)}), distance(n);
+    py::array_t<bool> ls(n);
+    py::array_t<int> branch(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const Closest<double, 6> c = closest<double, 6>(Q.data() + 6 * M * i, is_ls.data() + M * i,
+                                                      int(M), Vec6d(seed.data() + 6 * i), lower,
+                                                      upper, m, w);
+      Eigen::Map<Vec6d>(q.mutable_data() + 6 * i) = c.q;
+      ls.mutable_data()[i] = c.is_ls, branch.mutable_data()[i] = c.branch;
+      distance.mutable_data()[i] = c.distance;
+    }
+    return py::make_tuple(q, ls, branch, distance);
+  }, py::arg("Q"), py::arg("is_ls"), py::arg("seed"), py::arg("limits"), py::arg("metric"),
+     py::arg("weights"));
+
   m.def("arm_size", [](const Array& H, const Array& P) {
     // The scale of every length tolerance (geoik::arm_size): link lengths, origins compacted.
     if (H.ndim() == 2 && H.shape(1) == 7) return arm_size(kinematics_n<7>(H, P));

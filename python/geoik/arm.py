@@ -330,6 +330,7 @@ class Robot:
         Where no solution fits the limits: q NaN, branch -1, distance inf. Returns IKChoice.
         """
         weights = lim.check_weights(weights, self.dof)
+        lim.check_metric(metric)
         sol = self.ik(*pose)
         seed = v.as_float_array(q_seed, "q_seed")
         leading = sol.q.shape[:-2]
@@ -339,17 +340,14 @@ class Robot:
         v.check_finite(seed, "q_seed")
         seed = np.broadcast_to(seed, leading + (self.dof,))
         Q = self._toward_seed(pose, sol, seed, metric, weights)
-        is_ls = Q.is_ls
-        shifted, d = lim.nearest_distance(Q.q, seed[..., None, :], self.limits, metric, weights)
-        exact = np.where(is_ls, np.inf, d)
-        use_exact = np.isfinite(exact.min(axis=-1))
-        best = np.where(use_exact, exact.argmin(axis=-1), d.argmin(axis=-1))
-        pick = lambda a: np.take_along_axis(a, best[..., None], axis=-1)[..., 0]
-        dist = pick(d)
-        q = np.take_along_axis(shifted, best[..., None, None], axis=-2)[..., 0, :]
-        found = np.isfinite(dist)
-        return IKChoice(np.where(found[..., None], q, np.nan), (pick(is_ls) & found) | ~found,
-                        np.where(found, best, -1), dist)
+        M = self.max_solutions  # the choice itself in C++ (geoik::closest)
+        q, is_ls, branch, dist = _core.closest(
+            np.ascontiguousarray(Q.q, dtype=float).reshape(-1, M, 6),
+            np.ascontiguousarray(Q.is_ls).reshape(-1, M),
+            np.ascontiguousarray(seed, dtype=float).reshape(-1, 6), self.limits, metric,
+            np.ones(6) if weights is None else np.ascontiguousarray(weights, dtype=float))
+        return IKChoice(q.reshape(leading + (6,)), is_ls.reshape(leading),
+                        branch.reshape(leading), dist.reshape(leading))
 
     def _toward_seed(self, pose, sol, seed, metric, weights):
         """sol with the solutions nearest the seed that ik's branches do not give: on an exact
@@ -360,14 +358,15 @@ class Robot:
         Q = sol.q.reshape(-1, M, dof)
         flags = sol.is_ls.reshape(-1, M)
         flat_seed = seed.reshape(-1, dof)
-        R, p, _, _ = pose_in.poses(pose, "raise", False)
+        poses = lambda: pose_in.poses(pose, "raise", False)[:2]  # checked already by ik
         cost = lambda q, s: lim.nearest_distance(q, s, self.limits, metric, weights)[1]
         if self.exact:
             if self._hooks is not ur_family:
                 return sol
-            Q = ur_family.toward_seed(self, R, p, Q, flags, flat_seed,
+            Q = ur_family.toward_seed(self, poses, Q, flags, flat_seed,
                                       lambda q, i: cost(q, flat_seed[i]))
             return IKSolutions(Q.reshape(sol.q.shape), sol.is_ls)
+        R, p = poses()
         q_s, conv = self._refine(R, p, flat_seed)
         Q, flags = Q.copy(), flags.copy()
         slot = np.abs(wrapped(Q - q_s[:, None])).max(-1).argmin(-1)

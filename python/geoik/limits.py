@@ -173,11 +173,17 @@ def nearest_distance(Q, seed, limits, metric="l2", weights=None):
     return shifted, np.where(feasible, distance(shifted - seed, metric, weights), np.inf)
 
 
+def check_metric(metric):
+    """metric= of ik_closest: one of METRICS (True), else ValueError."""
+    if metric not in METRICS:
+        raise ValueError(f"`metric` must be one of {', '.join(METRICS)}, got {metric!r}")
+    return True
+
+
 def distance(dq, metric="l2", weights=None):
     """Distance of joint moves dq (..., 6): "l1" sum, "l2" Euclidean, "linf" the largest
     move, each of |dq_j| times weights_j (default 1)."""
-    if metric not in METRICS:
-        raise ValueError(f"`metric` must be one of {', '.join(METRICS)}, got {metric!r}")
+    check_metric(metric)
     m = np.abs(dq) if weights is None else np.abs(dq) * weights
     if metric == "l1":
         return m.sum(axis=-1)

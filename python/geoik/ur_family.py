@@ -37,13 +37,15 @@ def configuration(kin, q):
     return np.char.add(np.char.add(np.char.add(shoulder, ", "), np.char.add(elbow, ", ")), wrist)
 
 
-def toward_seed(robot, R, p, Q, is_ls, seed, distance):
+def toward_seed(robot, poses, Q, is_ls, seed, distance):
     """Q (N, 8, 6) with each wrist-singular exact solution replaced by the member of its
-    family nearest the seed (N, 6) by distance(q, i) (geoik.wrist)."""
+    family nearest the seed (N, 6) by distance(q, i) (geoik.wrist); poses() gives the poses
+    (R (N, 3, 3), p (N, 3)), asked for only when some solution is singular."""
     wrist = np.abs(measures(robot.nominal, Q.reshape(-1, 6))[0]).reshape(Q.shape[:2])
     singular = (wrist <= 1e-6) & ~is_ls
     if not singular.any():
         return Q
+    R, p = poses()
     Q = Q.copy()
     for i, b in zip(*np.nonzero(singular)):
         Q[i, b] = nearest_member(robot.nominal, R[i], p[i], Q[i, b], seed[i],

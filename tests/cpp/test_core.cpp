@@ -515,7 +515,36 @@ template <typename T> void test_presets_match_dh(double tol) {
   }
 }
 
+// ik_closest's choice: shifts toward the seed within the limits, open sides, infeasible rows,
+// exact rows before least-squares ones.
+void test_closest() {
+  const double inf = std::numeric_limits<double>::infinity(), tp = 2 * 3.141592653589793;
+  Vec6d q, seed, lo, hi, out;
+  q << 0.5, -3.0, 1.0, 0.0, 2.0, -1.0;
+  seed << 0.5 + 2 * tp, 3.0, 1.0, 0.1, 2.0, -1.0;
+  lo << -inf, -tp, -10, -1, 1.9, -1.0;
+  hi << 3 * tp, tp, 10, 1, inf, -1.0;
+  const bool fits = nearest_shift<double, 6>(q, seed, lo, hi, out);
+  CHECK(fits, "a shift fits every joint");
+  CHECK(std::abs(out[0] - (0.5 + 2 * tp)) < 1e-12 && std::abs(out[1] - (-3.0 + tp)) < 1e-12 &&
+            out[3] == 0.0 && out[5] == -1.0,
+        "shifted %g %g %g %g", out[0], out[1], out[3], out[5]);
+  hi[3] = -0.5;  // joint 4 at 0 has no shift within [-1, -0.5]
+  const bool fits_now = nearest_shift<double, 6>(q, seed, lo, hi, out);
+  CHECK(!fits_now && out == q, "an infeasible row");
+  hi[3] = 1;
+  double Q[12];
+  for (int j = 0; j < 6; ++j) Q[j] = q[j], Q[6 + j] = seed[j];
+  const bool ls[2] = {false, true};  // row 1 is the seed itself but least-squares
+  const auto c = closest<double, 6>(Q, ls, 2, seed, lo, hi, JointMetric::l2, Vec6d::Ones());
+  CHECK(c.branch == 0 && !c.is_ls, "the exact row wins: branch %d", c.branch);
+  const bool all_ls[2] = {true, true};
+  const auto d = closest<double, 6>(Q, all_ls, 2, seed, lo, hi, JointMetric::linf, Vec6d::Ones());
+  CHECK(d.branch == 1 && d.is_ls && d.distance == 0.0, "the nearest least-squares row: %d", d.branch);
+}
+
 int main() {
+  test_closest();
   test_no_malloc<float>();
   test_no_malloc<double>();
   test_round_trips<double>(1e-6, 1e-12, 2000);

@@ -22,4 +22,5 @@
 #include "geoik/family.hpp"
 #include "geoik/families.hpp"
 #include "geoik/near_family.hpp"
+#include "geoik/closest.hpp"
 #include "geoik/presets.hpp"
