@@ -31,6 +31,7 @@ FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold mer
 # The Python side of a family, where it has one: measures, names, seed searches.
 _HOOKS = {"ur": ur_family}
 _new_tuple = tuple.__new__
+_UNIT_WEIGHTS = np.ones(6)
 
 
 class IKRefined(NamedTuple):
@@ -329,23 +330,24 @@ class Robot:
         own joints are found whenever they reach the pose.
         Where no solution fits the limits: q NaN, branch -1, distance inf. Returns IKChoice.
         """
-        weights = lim.check_weights(weights, self.dof)
+        dof = self.dof
+        weights = lim.check_weights(weights, dof)
         lim.check_metric(metric)
         sol = self.ik(*pose)
         seed = v.as_float_array(q_seed, "q_seed")
         leading = sol.q.shape[:-2]
-        if seed.shape[-1:] != (self.dof,) or seed.shape[:-1] not in ((), leading):
-            wanted = f"({self.dof},)" + (f" or {leading + (self.dof,)}" if leading else "")
+        if seed.shape[-1:] != (dof,) or seed.shape[:-1] not in ((), leading):
+            wanted = f"({dof},)" + (f" or {leading + (dof,)}" if leading else "")
             raise ValueError(f"Expected `q_seed` to have shape {wanted}, got {seed.shape}")
         v.check_finite(seed, "q_seed")
-        seed = np.broadcast_to(seed, leading + (self.dof,))
+        if leading:
+            seed = np.broadcast_to(seed, leading + (dof,))
         Q = self._toward_seed(pose, sol, seed, metric, weights)
         M = self.max_solutions  # the choice itself in C++ (geoik::closest)
         q, is_ls, branch, dist = _core.closest(
-            np.ascontiguousarray(Q.q, dtype=float).reshape(-1, M, 6),
-            np.ascontiguousarray(Q.is_ls).reshape(-1, M),
-            np.ascontiguousarray(seed, dtype=float).reshape(-1, 6), self.limits, metric,
-            np.ones(6) if weights is None else np.ascontiguousarray(weights, dtype=float))
+            np.ascontiguousarray(Q.q).reshape(-1, M, 6), np.ascontiguousarray(Q.is_ls).reshape(-1, M),
+            np.ascontiguousarray(seed).reshape(-1, 6), self.limits, metric,
+            _UNIT_WEIGHTS if weights is None else weights)
         return IKChoice(q.reshape(leading + (6,)), is_ls.reshape(leading),
                         branch.reshape(leading), dist.reshape(leading))
 

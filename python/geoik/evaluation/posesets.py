@@ -86,7 +86,7 @@ def beyond(robot, n, rng, gap):
     from the position, since the tool moves with w.
     """
     H, P = robot.kin.H, robot.kin.P
-    h1, h2 = H[:, 0], H[:, 1]
+    h2 = H[:, 1]
     q = _uniform(rng, n)
     q[:, 2] = _elbow_stretch(robot.kin)
     arm = P[:, 2] + rot_stack(h2, q[0, 2]) @ P[:, 3]  # joint 2 -> joint 4, in frame 2
