@@ -165,6 +165,7 @@ template <typename F> struct ExactSolver {
   /// branch in [0, M) that solution alone, (q (dof,), is_ls); None for anything else, which
   /// the Python layer then checks and answers with a clear error.
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
+    if (branch >= M) throw py::value_error("_core: branch out of range");
     Mat3d R_0T;
     Vec3d p_0T;
     if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
@@ -224,6 +225,7 @@ template <typename F> struct NearSolver {
   static constexpr int M = F::max_solutions;
 
   py::object ik_one(const py::handle& R_in, const py::handle& p_in, int branch) const {
+    if (branch >= M) throw py::value_error("_core: branch out of range");
     Mat3d R_0T;
     Vec3d p_0T;
     if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
@@ -399,6 +401,7 @@ PYBIND11_MODULE(_core, m) {
            *ori_out = ori.mutable_data();
     bool* conv_out = converged.mutable_data();
     int* it_out = iterations.mutable_data();
+    const double size = arm_size(kin);
     {
       py::gil_scoped_release release;
       for (py::ssize_t i = 0; i < n; ++i) {
@@ -406,7 +409,7 @@ PYBIND11_MODULE(_core, m) {
         const Vec3d p_0T(p_in + 3 * i);
         for (py::ssize_t j = 0; j < m; ++j) {
           const py::ssize_t k = i * m + j;
-          const auto r = refine(kin, R_0T, p_0T, Vec6d(Q_in + 6 * k), tol_p, tol_R, max_it);
+          const auto r = refine(kin, R_0T, p_0T, Vec6d(Q_in + 6 * k), tol_p, tol_R, max_it, size);
           Eigen::Map<Vec6d>(q_out + 6 * k) = r.q;
           pos_out[k] = r.position_error, ori_out[k] = r.orientation_error;
           conv_out[k] = r.converged, it_out[k] = r.iterations;

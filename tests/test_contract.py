@@ -7,7 +7,8 @@ added to the registry is picked up here once an arm of it exists.
   reproduces its pose to 1e-12 (position relative to the arm's size).
 - Least-squares rows: a pose far beyond reach gets every row flagged, finite.
 - One pose alone, as a 4x4, inside stacks of any length at any position, and with any thread
-  count: the same bits.
+  count: the same bits (on a near arm every pose takes one path, solve, so there this checks
+  the plumbing; the lanes themselves are checked in tests/cpp).
 - One branch alone: the same bits as that branch of all (exact arms; on a near arm a branch
   alone has no twin to be parted from, see NearFamilySolver).
 - Bad input: a clear ValueError, or with on_invalid="nan" NaN rows flagged and the other poses'
@@ -87,10 +88,14 @@ def test_least_squares_rows_beyond_reach(label, robot):
     far = base + 3 * robot.size * (p - base) / np.linalg.norm(p - base, axis=1)[:, None]
     sol = robot.ik(R, far)
     assert sol.is_ls.all() and np.isfinite(sol.q).all()
-    # A least-squares answer keeps what it can: no answer nearer the pose than the gap.
-    R_ik, p_ik = robot.fk(sol.q)
-    gap = np.linalg.norm(far - base, axis=1) - robot.size
-    assert (np.linalg.norm(p_ik - far[:, None], axis=-1).min(-1) >= gap - 1e-9).all()
+    # A least-squares answer reaches out toward the pose: its best row is nearer the pose
+    # than the base by at least half the arm's reach (measured on the round trips' poses).
+    # A configuration that does not aim at the target fails this.
+    reach = np.linalg.norm(robot.fk(joints_within_limits(robot, np.random.default_rng(1),
+                                                         1000))[1] - base, axis=1).max()
+    _, p_ik = robot.fk(sol.q)
+    miss = np.linalg.norm(p_ik - far[:, None], axis=-1).min(-1)
+    assert (miss <= np.linalg.norm(far - base, axis=1) - 0.5 * reach).all()
 
 
 @pytest.mark.parametrize("label, robot", ARMS, ids=IDS)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import geoik
-from geoik.metrics import rotation_angle
+from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
 
 UR5E = geoik.robot("ur5e")
@@ -56,7 +56,7 @@ def test_poses_rounded_to_six_decimals_at_the_wrist_singularity(elbow):
     R_ik, p_ik = UR5E.fk(sol.q)
     miss = np.linalg.norm(p_ik - p[:, None], axis=-1) + rotation_angle(R_ik, R[:, None])
     # Measured: at most 1.1e-6 (the rounding itself is up to 5e-7 in each of 6 numbers).
-    assert miss.min(axis=1).max() <= 5e-6
+    assert miss.min(axis=1).max() <= 2e-6
 
 
 @pytest.mark.parametrize("scale", [1e-3, 1e3])
@@ -86,4 +86,4 @@ def test_absurdly_far_poses_are_least_squares(distance):
         assert sol.is_ls.all() and np.isfinite(sol.q).all()
     # The answer points the arm at the target: as it does for a target 1e6 sizes away.
     near = UR5E.ik(R, p / np.linalg.norm(p) * 1e6 * UR5E.size)
-    assert np.abs(UR5E.ik(R, far).q - near.q).max() < 1e-5
+    assert np.abs(wrapped(UR5E.ik(R, far).q - near.q)).max() < 1e-5

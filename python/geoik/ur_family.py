@@ -74,8 +74,8 @@ def near_starts(robot, q_sol):
 
 
 def distinct(candidates, known, tol):
-    """The rows of candidates (K, 6) farther than tol (rad, any joint modulo 2pi) from every
-    row of known and from each other, and their indices."""
+    """The indices of the rows of candidates (K, 6) farther than tol (rad, any joint modulo
+    2pi) from every row of known and from each other."""
     rows, index = list(known), []
     for k, q in enumerate(candidates):
         if all(np.abs(wrapped(q - r)).max() >= tol for r in rows):

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-// This file names packet types itself (lanes::Pack<double>): see lanes.hpp on the warning.
+// This file names packet types itself (lanes::Pack<double>): see detail/warnings_push.hpp.
 #pragma GCC diagnostic ignored "-Wignored-attributes"
 
 // Explicit instantiation compiles every template for both scalars, used or not.
@@ -38,9 +38,9 @@ template struct Kinematics<float, 7>;
 template struct Kinematics<double, 7>;
 template Pose<double> fwdkin(const Kinematics<double, 7>&, const VecN<double, 7>&);
 template Refinement<float> refine(const Kinematics<float>&, const Mat3f&, const Vec3f&,
-                                  const Vec6f&, float, float, int);
+                                  const Vec6f&, float, float, int, float);
 template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, const Vec3d&,
-                                   const Vec6d&, double, double, int);
+                                   const Vec6d&, double, double, int, double);
 template class NearFamilySolver<URFamily, float>;
 template class NearFamilySolver<URFamily, double>;
 template Formed<float, 6> URFamily::form(const Kinematics<float>&, double);
@@ -543,8 +543,26 @@ void test_closest() {
   CHECK(d.branch == 1 && d.is_ls && d.distance == 0.0, "the nearest least-squares row: %d", d.branch);
 }
 
+// A pose a half-turn away has no rotation axis in R_0T R^T - (R_0T R^T)^T: its error is pi,
+// never zero (a refinement would have called it converged).
+void test_half_turn_error() {
+  const Kinematics<double> kin = robots::ur5e<double>();
+  Vec6d q;
+  q << 0.3, -1.0, 1.0, -0.5, 1.0, 0.2;
+  const Pose<double> X = fwdkin(kin, q);
+  const Mat3d flipped = X.R * rot<double>(Vec3d::UnitX(), 3.141592653589793);
+  Mat3d exact_flip = X.R;
+  exact_flip.col(1) = -X.R.col(1), exact_flip.col(2) = -X.R.col(2);  // exactly a half-turn
+  for (const Mat3d& target : {flipped, exact_flip}) {
+    const auto r = refine(kin, target, X.p, q, 1e-12, 1e-12, 0);  // no step: the start's error
+    CHECK(!r.converged && r.orientation_error > 3.0, "a half-turn: error %g, converged %d",
+          r.orientation_error, int(r.converged));
+  }
+}
+
 int main() {
   test_closest();
+  test_half_turn_error();
   test_no_malloc<float>();
   test_no_malloc<double>();
   test_round_trips<double>(1e-6, 1e-12, 2000);

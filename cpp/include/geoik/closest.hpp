@@ -13,9 +13,9 @@ namespace geoik {
 enum class JointMetric { l1, l2, linf };
 
 /// q shifted joint by joint by 2 pi k, k = round((seed - q) / 2 pi) clamped to the shifts that
-/// keep q + 2 pi k within [lower, upper] (1e-12 rad of slack at a limit, so a limit hit by
-/// rounding counts); false, q unshifted, if some joint has no such shift. Any number of
-/// joints; an infinite bound leaves that side open.
+/// keep q + 2 pi k within [lower, upper], with 1e-12 of a turn (6e-12 rad) of slack, so that
+/// a limit hit by rounding counts (as geoik.limits.shift_range); false, q unshifted, if some
+/// joint has no such shift. Any number of joints; an infinite bound leaves that side open.
 template <typename T, int N>
 bool nearest_shift(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>& lower,
                    const VecN<T, N>& upper, VecN<T, N>& shifted) {

@@ -85,7 +85,8 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
 }
 
 /// One pose. Every solution: the family's branches side by side on SIMD lanes, one branch a
-/// lane (solve_branch_lanes), W at a time; one branch alone: a scalar lane. Both run the
+/// lane (solve_branch_lanes), W at a time; one branch alone: the narrowest SIMD packet (a
+/// scalar lane without SIMD). Both run the
 /// lane code a stack runs, so each solution has the bits it has inside a stack (the branch
 /// chosen per lane picks the same roots the all-branch chain takes, from the same values).
 template <typename Solver, typename T>

@@ -162,13 +162,11 @@ template <typename Family, typename T> class NearFamilySolver {
   };
 
   /// Lanes past the last branch repeat it.
-  template <typename P> static int lane_branch(int first, int lane) {
-    return std::min(first + lane, M - 1);
-  }
+  static int lane_branch(int first, int lane) { return std::min(first + lane, M - 1); }
   template <typename P> static lanes::Pack<T, P> branch_pack(int first) {
     constexpr int L = lanes::Pack<T, P>::size;
     alignas(64) std::array<T, L> b;
-    for (int l = 0; l < L; ++l) b[l] = T(lane_branch<P>(first, l));
+    for (int l = 0; l < L; ++l) b[l] = T(lane_branch(first, l));
     return lanes::Pack<T, P>::load(b.data());
   }
 
@@ -254,7 +252,7 @@ template <typename Family, typename T> class NearFamilySolver {
     constexpr int K = Family::measure_count;
     alignas(64) T buf[6][L], it_buf[L], side[K][L];
     for (int l = 0; l < L; ++l) {
-      const int b = lane_branch<P>(first, l);
+      const int b = lane_branch(first, l);
       for (int j = 0; j < 6; ++j) buf[j][l] = start[b].q[j];
       it_buf[l] = T(start[b].max_iterations);
       for (int k = 0; k < K; ++k) side[k][l] = side_[b][k];
@@ -262,7 +260,7 @@ template <typename Family, typename T> class NearFamilySolver {
     lanes::Joints<T, P> q;
     for (int j = 0; j < 6; ++j) q[j] = Pk::load(buf[j]);
     const lanes::RefinementLanes<T, P> r = lanes::refine(
-        exact_, R_0T, p_0T, q, Pk::load(it_buf), opt_.tol_p * size_, opt_.tol_R);
+        exact_, R_0T, p_0T, q, Pk::load(it_buf), opt_.tol_p * size_, opt_.tol_R, size_);
     const auto m = Family::measures(nominal_kin_, r.q);
     const Pk zero = Pk::all(T(0)), band = Pk::all(opt_.singular_band);
     Pk good = r.converged;

@@ -49,6 +49,10 @@ void pose_error(const PoseLanes<T, P>& X, const PoseIn<T, P>& target, std::array
   const Pk scale = select(less(zero, c) & less(s2, Pk::all(T(1e-8))), series, general);
   e[0] = target.p.x - X.p.x, e[1] = target.p.y - X.p.y, e[2] = target.p.z - X.p.z;
   e[3] = scale * w.x, e[4] = scale * w.y, e[5] = scale * w.z;
+  // A half-turn exactly (s = 0, c = -1) leaves w = 0 and no axis: report its angle, pi, about
+  // x rather than an error of zero, so that nothing calls it converged.
+  const Pk half_turn = less_equal(s, zero) & less(c, zero);
+  if (any(half_turn)) e[3] = select(half_turn, Pk::all(pi<T>()), e[3]);
 }
 
 /// pose_error against one target pose in every lane.
@@ -80,20 +84,21 @@ template <typename T, typename P = typename Pack<T>::Packet> struct RefinementLa
 /// that lowers |e| and grows (the step retried) after one that does not. A lane stops when
 /// its position error is within tol_p (m) and its orientation error within tol_R (rad),
 /// after max_iterations evaluations (its own, as T), after ten accepted steps in a row that
-/// did not halve |e| (a least-squares minimum, as on an unreachable pose), or once lambda
+/// did not halve |e|^2 (a least-squares minimum, as on an unreachable pose), or once lambda
 /// passes 1e10; converged says whether the tolerances were met. Lanes that are done wait
 /// (their values kept by select) until every lane is. The start should be near: this keeps
 /// its branch. 6 joints; no heap allocation.
 template <typename T, typename P>
 RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& target,
-                          Joints<T, P> q, Pack<T, P> max_iterations, T tol_p, T tol_R) {
+                          Joints<T, P> q, Pack<T, P> max_iterations, T tol_p, T tol_R,
+                          T size = T(0)) {
   using Pk = Pack<T, P>;
   using E6 = std::array<Pk, 6>;
   using J6 = std::array<std::array<Pk, 6>, 6>;  // J[row][column]
   const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
-  // Positions in units of the arm's size, so that the steps, and where the iteration stops,
-  // are the same for an arm in metres and in millimetres.
-  const T unit = T(1) / arm_size(kin), tol_u = tol_p * unit;
+  // Positions in units of the arm's size (arm_size(kin) unless given), so that the steps, and
+  // where the iteration stops, are the same for an arm in metres and in millimetres.
+  const T unit = T(1) / (size > T(0) ? size : arm_size(kin)), tol_u = tol_p * unit;
   const auto evaluate = [&](const Joints<T, P>& x, E6& e, J6& J) {
     const FramesLanes<T, P> f = frames(kin, x);
     pose_error(f.tool, target, e);
@@ -174,8 +179,9 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& targe
 /// refine towards one target pose in every lane (the near-family solver's branches).
 template <typename T, typename P>
 RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
-                             const Joints<T, P>& q, Pack<T, P> max_iterations, T tol_p, T tol_R) {
-  return refine(kin, broadcast<T, P>(R_0T, p_0T), q, max_iterations, tol_p, tol_R);
+                             const Joints<T, P>& q, Pack<T, P> max_iterations, T tol_p, T tol_R,
+                             T size = T(0)) {
+  return refine(kin, broadcast<T, P>(R_0T, p_0T), q, max_iterations, tol_p, tol_R, size);
 }
 
 }  // namespace lanes
@@ -184,9 +190,10 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, cons
 template <typename T>
 Refinement<T> refine(const Kinematics<T>& kin, const Mat3<T>& R_0T, const Vec3<T>& p_0T,
                      const Vec6<T>& q, T tol_p = refine_tol<T>(), T tol_R = refine_tol<T>(),
-                     int max_iterations = 50) {
-  const lanes::RefinementLanes<T, T> r = lanes::refine(
-      kin, R_0T, p_0T, lanes::one_lane(q), lanes::Pack<T, T>{T(max_iterations)}, tol_p, tol_R);
+                     int max_iterations = 50, T size = T(0)) {
+  const lanes::RefinementLanes<T, T> r =
+      lanes::refine(kin, R_0T, p_0T, lanes::one_lane(q), lanes::Pack<T, T>{T(max_iterations)},
+                    tol_p, tol_R, size);
   Vec6<T> out;
   for (int j = 0; j < 6; ++j) out[j] = wrap_to_pi(r.q[j].v);
   return {out, r.position_error.v, r.orientation_error.v, int(r.iterations.v),

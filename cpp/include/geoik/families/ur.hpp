@@ -1,8 +1,8 @@
 /// The UR family: axes 2, 3, 4 parallel, axes 1-2 and 5-6 intersecting (Universal Robots and
 /// the cobots that copy them). Its structure test, its form, its solver (all 8 solutions by
-/// Subproblems 1, 3 and 4, written once over the lane type: one pose on a scalar lane,
-/// stacks one pose per SIMD lane), its branch names and the measures that tell its branches
-/// apart. The worked example of docs/architecture.md.
+/// Subproblems 1, 3 and 4, written once over the lane type: a pose's branches side by side
+/// on SIMD lanes, or stacks one pose per lane), its branch names and the measures that tell
+/// its branches apart. The worked example of docs/architecture.md.
 #pragma once
 
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
@@ -124,6 +124,7 @@ template <typename T> class URSolver {
     const T size = arm_size(kin);
     far_ = T(1e6) * size;
     polish_tol_p_ = refine_tol<T>() * size;
+    inv_size_ = T(1) / size;
   }
 
   const Kinematics<T>& kin() const { return kin_; }
@@ -226,13 +227,17 @@ template <typename T> class URSolver {
     lanes::Joints<T, P> start;
     for (int j = 0; j < 6; ++j) start[j] = q[j];
     const Pk budget = lanes::select(want, Pk::all(T(30)), Pk::all(T(0)));
-    std::array<Pk, 6> e0;
-    lanes::pose_error(lanes::frames(user_, start).tool, X, e0);
-    const lanes::RefinementLanes<T, P> r =
-        lanes::refine(user_, X, start, budget, polish_tol_p_, refine_tol<T>());
-    std::array<Pk, 6> e1;
-    lanes::pose_error(lanes::frames(user_, r.q).tool, X, e1);
-    const Pk take = want & lanes::less_equal(lanes::squared_norm6(e1), lanes::squared_norm6(e0));
+    // The errors compared with positions over the arm's size, as refine weighs them.
+    const auto error = [&](const lanes::Joints<T, P>& x) {
+      std::array<Pk, 6> e;
+      lanes::pose_error(lanes::frames(user_, x).tool, X, e);
+      for (int k = 0; k < 3; ++k) e[k] = e[k] * inv_size_;
+      return lanes::squared_norm6(e);
+    };
+    const Pk e0 = error(start);
+    const lanes::RefinementLanes<T, P> r = lanes::refine(
+        user_, X, start, budget, polish_tol_p_, refine_tol<T>(), T(1) / inv_size_);
+    const Pk take = want & lanes::less_equal(error(r.q), e0);
     for (int j = 0; j < 6; ++j) q[j] = lanes::select(take, lanes::wrap_to_pi(r.q[j]), q[j]);
     ls = lanes::select(take & r.converged, Pk::all(T(0)), ls);
   }
@@ -425,7 +430,7 @@ template <typename T> class URSolver {
   std::array<T, 6> sign_;
   Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_, h2xp45_;
   T eps_, fold_, b1_, h12_, c5_A_, s5_A_, hav5_min_, cos5_max_, hav5_scale_, hav5_tol_, a3_s_, a3_c_, b3_,
-      half_l2_, t3_, r_mid2_, far_, polish_tol_p_;
+      half_l2_, t3_, r_mid2_, far_, polish_tol_p_, inv_size_;
 };
 
 /// How far q is from each of the three singularities of a UR-style arm, as signed measures
@@ -437,7 +442,7 @@ template <typename T, typename P = typename lanes::Pack<T>::Packet> struct URMea
   lanes::Pack<T, P> shoulder;  // wrist centre's signed distance (m) from the plane of axes 1, 2
 };
 
-/// The measures per lane (geoik.jacobian.singular_measures in Python). Meant for UR-form
+/// The measures per lane (Robot.singular_measures in Python). Meant for UR-form
 /// kinematics (axis 2 stands for 3 and 4); on a nearly UR arm they are nearly its own.
 template <typename T, typename P>
 URMeasures<T, P> ur_measures(const Kinematics<T>& kin, const lanes::Joints<T, P>& q) {
@@ -508,13 +513,7 @@ struct URFamily {
     Formed<T, 6> f{kin, {1, 1, 1, 1, 1, 1}};
     for (int j : {2, 3})
       if (kin.H.col(j).dot(kin.H.col(1)) < T(0)) f.kin.H.col(j) *= T(-1), f.sign[j] = T(-1);
-    for (int a : {0, 4}) {  // the pairs (1, 2) and (5, 6), 0-based first joint
-      const Vec3<T> h_a = kin.H.col(a), h_b = kin.H.col(a + 1);
-      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(kin.P.col(a + 1)));
-      f.kin.P.col(a) += X.t * h_a;
-      f.kin.P.col(a + 1).setZero();
-      f.kin.P.col(a + 2) -= X.u * h_b;
-    }
+    meet(kin, f.kin);
     return f;
   }
 
@@ -535,14 +534,21 @@ struct URFamily {
                                     " fails by " + detail::num(c.gap) +
                                     (c.is_angle ? " rad" : " of the arm's size") +
                                     " (tolerance " + detail::num(near_gap) + ")");
-    for (int a : {0, 4}) {
-      const Vec3<T> h_a = k.H.col(a), h_b = k.H.col(a + 1);
-      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(k.P.col(a + 1)));
-      k.P.col(a) += X.t * h_a;
-      k.P.col(a + 1).setZero();
-      k.P.col(a + 2) -= X.u * h_b;
-    }
+    meet(k, k);
     return k;
+  }
+
+  /// Joint origins 1 and 2 moved to where axes 1 and 2 meet (nearly: their closest points),
+  /// and 5 and 6 likewise: p_12 = t h1 - u h2  =>  p_01 += t h1, p_12 = 0, p_23 -= u h2.
+  /// Read from `from`, written to `to` (the same arm, or its form: axes 1, 2, 5, 6 alike).
+  template <typename T> static void meet(const Kinematics<T>& from, Kinematics<T>& to) {
+    for (int a : {0, 4}) {  // the pairs (1, 2) and (5, 6), 0-based first joint
+      const Vec3<T> h_a = from.H.col(a), h_b = from.H.col(a + 1);
+      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(from.P.col(a + 1)));
+      to.P.col(a) += X.t * h_a;
+      to.P.col(a + 1).setZero();
+      to.P.col(a + 2) -= X.u * h_b;
+    }
   }
 
   template <typename T> static Solver<T> solver(const Kinematics<T>& kin) {
