@@ -379,7 +379,7 @@ void test_branch_sides() {
       const auto Q = ur_ik(kin, X.R, X.p);
       for (int b = 0; b < 8; ++b) {
         if (Q.is_ls[b]) continue;
-        const auto m = URFamily::measures(kin, lanes::one_lane(Q[b]));
+        const auto m = URFamily::measures(kin, lanes::one_lane(Q[b]), arm_size(kin));
         const auto& side = solver.side(b);
         const auto differs = [](double x, double y) { return std::abs(x) > 1e-9 && (x > 0) != (y > 0); };
         for (int k = 0; k < 3; ++k) wrong += differs(m[k].v, side[k]);

@@ -15,7 +15,8 @@
 ///                                  (lane_io.hpp drives them for one pose and for stacks)
 ///   bit_names                      what each bit of a branch index chooses (the UR family:
 ///                                  elbow, wrist, shoulder roots)
-///   measures / folds               the near-family path's branch check (near_family.hpp)
+///   measures(nominal, q, size)     the near-family path's branch check (near_family.hpp),
+///   folds                          and the branch pairs a fold merges
 ///   example<T>()                   an arm of the family, for the contract tests
 #pragma once
 

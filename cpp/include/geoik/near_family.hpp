@@ -65,7 +65,7 @@ template <typename Family, typename T> class NearFamilySolver {
   NearFamilySolver(const Kinematics<T>& exact, const Kinematics<T>& nominal_kin,
                    const NearOptions<T>& options = {})
       : exact_(exact), nominal_kin_(nominal_kin), nominal_(Family::solver(nominal_kin)),
-        opt_(options), size_(arm_size(exact)) {
+        opt_(options), size_(arm_size(exact)), nominal_size_(arm_size(nominal_kin)) {
     // The sides of each branch: fixed by the order in which the solver returns each
     // subproblem's roots, so regular poses tell them (tests/cpp checks this). One pose is not
     // enough: there a branch may sit at a fold (an elbow measure of 0 on an AUBO i5), so each
@@ -80,7 +80,7 @@ template <typename Family, typename T> class NearFamilySolver {
       const SolutionSet<Vec6<T>, M> Q = nominal_.solve(X.R, X.p);
       for (int b = 0; b < M; ++b) {
         if (Q.is_ls[b]) continue;
-        const auto m = Family::measures(nominal_kin_, lanes::one_lane(Q[b]));
+        const auto m = Family::measures(nominal_kin_, lanes::one_lane(Q[b]), nominal_size_);
         for (int k = 0; k < Family::measure_count; ++k)
           if (std::abs(m[k].v) > std::abs(side_[b][k])) side_[b][k] = m[k].v;
       }
@@ -261,7 +261,7 @@ template <typename Family, typename T> class NearFamilySolver {
     for (int j = 0; j < 6; ++j) q[j] = Pk::load(buf[j]);
     const lanes::RefinementLanes<T, P> r = lanes::refine(
         exact_, R_0T, p_0T, q, Pk::load(it_buf), opt_.tol_p * size_, opt_.tol_R, size_);
-    const auto m = Family::measures(nominal_kin_, r.q);
+    const auto m = Family::measures(nominal_kin_, r.q, nominal_size_);
     const Pk zero = Pk::all(T(0)), band = Pk::all(opt_.singular_band);
     Pk good = r.converged;
     for (int k = 0; k < K; ++k) {  // the measure within the band, or of the branch's sign
@@ -284,7 +284,7 @@ template <typename Family, typename T> class NearFamilySolver {
   }
 
   bool same_side(int branch, const Vec6<T>& q) const {
-    const auto m = Family::measures(nominal_kin_, lanes::one_lane(q));
+    const auto m = Family::measures(nominal_kin_, lanes::one_lane(q), nominal_size_);
     for (int k = 0; k < Family::measure_count; ++k) {
       const T y = m[k].v;
       if (!(std::abs(y) < opt_.singular_band || (side_[branch][k] > T(0)) == (y > T(0))))
@@ -296,7 +296,7 @@ template <typename Family, typename T> class NearFamilySolver {
   Kinematics<T> exact_, nominal_kin_;
   Nominal nominal_;
   NearOptions<T> opt_;
-  T size_;
+  T size_, nominal_size_;
   std::array<std::array<T, Family::measure_count>, M> side_;  // signs of branch b's measures
 };
 

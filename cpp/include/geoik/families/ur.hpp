@@ -561,14 +561,15 @@ struct URFamily {
   /// Python Robot names branches by the measures' signs (Robot.configuration).
   static constexpr const char* bit_names[3] = {"elbow", "wrist", "shoulder"};
 
-  /// The near-family path's branch check: the measures on the nominal model, and the pairs
-  /// of branches that a fold merges (branch bit, joint whose two roots coincide there).
+  /// The near-family path's branch check: the measures on the nominal model (its size
+  /// given, arm_size(nominal)), and the pairs of branches that a fold merges (branch bit,
+  /// joint whose two roots coincide there).
   template <typename T, typename P>
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
-                                                   const lanes::Joints<T, P>& q) {
+                                                   const lanes::Joints<T, P>& q, T size) {
     const URMeasures<T, P> m = ur_measures(nominal, q);
     // The shoulder's distance over the arm's size, so the check's band is scale-free too.
-    return {m.wrist, m.elbow, m.shoulder * (T(1) / arm_size(nominal))};
+    return {m.wrist, m.elbow, m.shoulder * (T(1) / size)};
   }
   static constexpr int measure_count = 3;
 
