@@ -420,6 +420,9 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("R"), py::arg("p"), py::arg("Q"),
      py::arg("tol_p"), py::arg("tol_R"), py::arg("max_iterations"));
 
+  m.attr("exact_gap") = exact_gap;  // geoik::exact_gap, geoik::near_gap: classify's thresholds
+  m.attr("near_gap") = near_gap;
+
   m.def("families", [] {
     // The registry (geoik/families.hpp): name, title, dof, max_solutions, branch bit names.
     py::list out;

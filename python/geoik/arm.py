@@ -14,7 +14,7 @@ from . import _validate as v
 from . import limits as lim
 from . import paths
 from . import ur_family
-from .families import classify
+from .families import NEAR_GAP, classify
 from .jacobian import jacobian
 from .kinematics import Kinematics, dh_to_kin, fwdkin
 from .metrics import wrapped
@@ -72,7 +72,7 @@ class Robot:
             if not found.fits:
                 raise ValueError(f"no solver family covers {kin.dof}-joint arms yet")
             raise ValueError("no solver family fits this arm (exact: every gap within "
-                             "rounding; near: within 0.05):\n" + str(found))
+                             f"rounding; near: within {NEAR_GAP}):\n" + str(found))
         self.family, self.exact, self.classification = found.family, found.exact, found
         self.name = name
         self._hooks = _HOOKS.get(self.family.name)
@@ -112,11 +112,6 @@ class Robot:
     def max_solutions(self):
         """Rows of ik's answer per pose: the family's largest number of solutions."""
         return self.family.max_solutions
-
-    @property
-    def exact_model(self):
-        """The arm's exact kinematics (robot.kin), under the name calibrated arms had."""
-        return self.kin
 
     def __repr__(self):
         state = "exact" if self.exact else "near"
@@ -309,12 +304,7 @@ class Robot:
                 Q = np.concatenate([Q, q_r[conv][new]])
                 flags = np.concatenate([flags, np.zeros(len(new), bool)])
                 branches = list(branches) + list(label[new])
-        return self._variants(Q, flags, branches)
-
-    def _variants(self, Q, is_ls, branch):
-        """IKAll of solutions Q (K, dof) with their flags and branches: every 2pi variant
-        within the limits, each listed once (limits.all_variants)."""
-        return IKAll(*lim.all_variants(Q, is_ls, branch, self.limits))
+        return IKAll(*lim.all_variants(Q, flags, branches, self.limits))
 
     def ik_closest(self, *pose, q_seed, metric="l2", weights=None):
         """The solution within self.limits nearest q_seed, for one pose or a stack.

@@ -6,8 +6,8 @@ from typing import NamedTuple
 
 from . import _core
 
-EXACT_GAP = 64 * 2.220446049250313e-16  # geoik::exact_gap: rounding of the arm's own numbers
-NEAR_GAP = 0.05                          # geoik::near_gap: rad, or a fraction of the arm's size
+EXACT_GAP = _core.exact_gap  # rounding of the arm's own numbers (geoik::exact_gap)
+NEAR_GAP = _core.near_gap    # rad, or a fraction of the arm's size (geoik::near_gap)
 
 
 class Family(NamedTuple):

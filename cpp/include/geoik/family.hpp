@@ -47,12 +47,6 @@ struct Condition {
 constexpr double exact_gap = 64 * std::numeric_limits<double>::epsilon();
 constexpr double near_gap = 0.05;
 
-template <std::size_t K> double largest_gap(const std::array<Condition, K>& c) {
-  double g = 0;
-  for (const Condition& x : c) g = std::max(g, x.gap);
-  return g;
-}
-
 namespace detail {
 /// A length or angle for an error message, to 3 significant digits.
 inline std::string num(double x) {
