@@ -559,20 +559,26 @@ PYBIND11_MODULE(_core, m) {
      py::arg("tol_R"), py::arg("max_iterations"), py::arg("corrections"),
      py::arg("singular_band"), py::arg("same_tol"), py::arg("fold_nudge"));
 
-  m.def("ur_measures", [](const Array& H, const Array& P, const Array& R_6T, const Array& q) {
-    // The UR family's three signed singular measures of each q (n, 6): (n, 3).
+  m.def("measures", [](const std::string& name, const Array& H, const Array& P, const Array& R_6T,
+                        const Array& q) {
+    // The family's three signed singular measures (wrist, elbow, shoulder in metres) of each
+    // q (n, 6) on kinematics in the family's form: (n, 3).
     const Kinematics<double> kin = kinematics(H, P, R_6T);
     require_shape(q, {-1, 6}, "q");
     const py::ssize_t n = q.shape(0);
     Array out({n, py::ssize_t(3)});
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const auto m = ur_measures(kin, lanes::one_lane(Vec6d(q.data() + 6 * i)));
-      out.mutable_data()[3 * i] = m.wrist.v;
-      out.mutable_data()[3 * i + 1] = m.elbow.v;
-      out.mutable_data()[3 * i + 2] = m.shoulder.v;
-    }
+    with_family(name, [&](auto family) {
+      using F = decltype(family);
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const auto m = arm_measures(kin, lanes::one_lane(Vec6d(q.data() + 6 * i)), F::wrist_axis,
+                                    F::elbow_axis);
+        out.mutable_data()[3 * i] = m.wrist.v;
+        out.mutable_data()[3 * i + 1] = m.elbow.v;
+        out.mutable_data()[3 * i + 2] = m.shoulder.v;
+      }
+    });
     return out;
-  }, py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
+  }, py::arg("family"), py::arg("H"), py::arg("P"), py::arg("R_6T"), py::arg("q"));
 
   m.def("axis_relations", [](const Array& H, const Array& P) {
     // sin of the angle and distance between every pair of axes, (6, 6) each.

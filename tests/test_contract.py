@@ -74,7 +74,14 @@ def test_round_trip(label, robot):
     assert np.isfinite(sol.q[exact]).all()
     assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * robot.size
     assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1e-12
-    found = np.where(exact, np.abs(wrapped(sol.q - q[:, None])).max(-1), np.inf).min(-1) < 1e-7
+    # Next to the wrist singularity the orientation pins q4 and q6 only to the rounding of
+    # what reaches the wrist (1e-12 rad through the arm) over |sin q5|: the generating q's own
+    # such band on those two joints (a denso_vs060 q with q5 = 9.5e-6 rad and the elbow 3e-4
+    # from its fold came back 1.1e-7 rad off in q4 and q6, its pose to 1e-15).
+    wrist = np.abs(robot.singular_measures(q)[0])
+    wrist_joints = np.isin(np.arange(robot.dof), (3, 5))
+    tol = 1e-7 + np.outer(1e-12 / np.maximum(wrist, 1e-300), wrist_joints)
+    found = (np.where(exact[..., None], np.abs(wrapped(sol.q - q[:, None])), np.inf) <= tol[:, None]).all(-1).any(-1)
     # Measured: 100% on every exact arm; 99.4-99.9% on the near ones, whose misses lie next
     # to singularities (solutions no nominal branch leads to: the every-6R issue).
     assert found.mean() >= (1.0 if robot.exact else 0.99), found.mean()
@@ -88,14 +95,19 @@ def test_least_squares_rows_beyond_reach(label, robot):
     far = base + 3 * robot.size * (p - base) / np.linalg.norm(p - base, axis=1)[:, None]
     sol = robot.ik(R, far)
     assert sol.is_ls.all() and np.isfinite(sol.q).all()
-    # A least-squares answer reaches out toward the pose: its best row is nearer the pose
-    # than the base by at least half the arm's reach (measured on the round trips' poses).
-    # A configuration that does not aim at the target fails this.
-    reach = np.linalg.norm(robot.fk(joints_within_limits(robot, np.random.default_rng(1),
-                                                         1000))[1] - base, axis=1).max()
+    # A least-squares answer reaches out toward the pose: its best row misses the target by
+    # no more than the nearest of 1000 random configurations does, plus twice the lever
+    # after joint 4 (the pose's orientation fixes where that part points; the random ones
+    # point it anywhere), plus 5% of the arm's size: each subproblem's least-squares root
+    # is taken in turn, which is not the global least-squares position (a Puma 560, whose
+    # shoulder root keeps its 0.15 m lateral offset exact, misses by 1 cm more than the
+    # nearest configuration). One that does not aim at the target misses by its whole reach.
+    _, p_any = robot.fk(joints_within_limits(robot, np.random.default_rng(1), 1000))
+    best_any = np.linalg.norm(p_any[None] - far[:, None], axis=-1).min(-1)
+    lever = np.linalg.norm(robot.kin.P[:, 4:], axis=0).sum()
     _, p_ik = robot.fk(sol.q)
     miss = np.linalg.norm(p_ik - far[:, None], axis=-1).min(-1)
-    assert (miss <= np.linalg.norm(far - base, axis=1) - 0.5 * reach).all()
+    assert (miss <= best_any + 2 * lever + 0.05 * robot.size).all(), (miss - best_any).max()
 
 
 @pytest.mark.parametrize("label, robot", ARMS, ids=IDS)

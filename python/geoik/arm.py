@@ -13,6 +13,7 @@ from . import _pose_input as pose_in
 from . import _validate as v
 from . import limits as lim
 from . import paths
+from . import spherical_family
 from . import ur_family
 from .families import NEAR_GAP, classify
 from .jacobian import jacobian
@@ -29,7 +30,8 @@ SAME_TOL = 1e-7         # rad: refined solutions closer than this are one soluti
 FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold merged
 
 # The Python side of a family, where it has one: measures, names, seed searches.
-_HOOKS = {"ur": ur_family}
+_HOOKS = {"ur": ur_family,
+          "spherical_two_parallel": spherical_family.Hooks("spherical_two_parallel")}
 _new_tuple = tuple.__new__
 _UNIT_WEIGHTS = np.ones(6)
 
@@ -283,23 +285,23 @@ class Robot:
         """Every solution of one pose (R, p) or T within self.limits, each joint's 2pi
         variants included (up to 8 x 2^5 on a UR with the ROS limits; a joint with an
         infinite bound contributes one value, and more than limits.MAX_VARIANTS rows is a
-        ValueError), without enumerating what the limits exclude. Exact solutions only unless least_squares. Solutions that
-        coincide (merged branches at a singular pose) are listed once. On a near-family UR
-        arm the exact solutions that exist only next to the wrist singularity are searched
-        for too (ur_family.near_starts: each nominal wrist family started at 16 points and
-        refined): a general 6R has up to 16. Returns IKAll."""
+        ValueError), without enumerating what the limits exclude. Exact solutions only unless
+        least_squares. Solutions that coincide (merged branches at a singular pose) are listed
+        once. On a near-family arm the exact solutions that exist only next to the wrist
+        singularity are searched for too (arm_measures.near_starts: each nominal wrist family
+        started at 16 points and refined): a general 6R has up to 16. Returns IKAll."""
         sol = self._one_pose_ik(pose)
         rows = ~np.isnan(sol.q[:, 0])
         keep = [b for b in range(len(sol.q)) if rows[b] and (least_squares or not sol.is_ls[b])]
         Q, flags, branches = sol.q[keep], sol.is_ls[keep], keep
-        if not self.exact and self._hooks is ur_family:
-            starts, labels = ur_family.near_starts(self, sol.q)
+        if not self.exact and self._hooks is not None:
+            starts, labels = self._hooks.near_starts(self, sol.q)
             if len(starts):
                 R, p, _, _ = pose_in.poses(pose, "raise", False)
                 q_r, conv = self._refine(np.repeat(R, len(starts), axis=0),
                                          np.repeat(p, len(starts), axis=0), starts)
                 known = [q for q, ls in zip(sol.q, sol.is_ls) if not ls]
-                new = ur_family.distinct(q_r[conv], known, SAME_TOL)
+                new = self._hooks.distinct(q_r[conv], known, SAME_TOL)
                 label = np.array(labels)[conv]
                 Q = np.concatenate([Q, q_r[conv][new]])
                 flags = np.concatenate([flags, np.zeros(len(new), bool)])
@@ -343,7 +345,7 @@ class Robot:
 
     def _toward_seed(self, pose, sol, seed, metric, weights):
         """sol with the solutions nearest the seed that ik's branches do not give: on an exact
-        UR arm each wrist-singular member nearest the seed (ur_family.toward_seed); on a near
+        arm each wrist-singular member nearest the seed (the family's toward_seed); on a near
         arm the seed refined on the exact model, where it converges and is nearer the seed
         than the solution it coincides with."""
         M, dof = self.max_solutions, self.dof
@@ -353,9 +355,9 @@ class Robot:
         poses = lambda: pose_in.poses(pose, "raise", False)[:2]  # checked already by ik
         cost = lambda q, s: lim.nearest_distance(q, s, self.limits, metric, weights)[1]
         if self.exact:
-            if self._hooks is not ur_family:
+            if self._hooks is None:
                 return sol
-            Q = ur_family.toward_seed(self, poses, Q, flags, flat_seed,
+            Q = self._hooks.toward_seed(self, poses, Q, flags, flat_seed,
                                       lambda q, i: cost(q, flat_seed[i]))
             return IKSolutions(Q.reshape(sol.q.shape), sol.is_ls)
         R, p = poses()
@@ -386,8 +388,9 @@ class Robot:
 
     def singular_measures(self, q):
         """The family's signed singular measures of q (..., dof) on robot.nominal, each (...):
-        for the UR family (wrist, elbow, shoulder), zero at that singularity and changing
-        sign across it (ur_family.measures); () for a family that defines none."""
+        (wrist, elbow, shoulder) for the UR and spherical-wrist families, zero at that
+        singularity and changing sign across it (geoik::arm_measures); () for a family that
+        defines none."""
         q, leading = v.stacked(q, "q", (self.dof,))
         if self._hooks is None:
             return ()
@@ -395,8 +398,9 @@ class Robot:
         return tuple(m.reshape(leading) for m in hooks.measures(self.nominal, q))
 
     def singularities(self, q, tol=1e-6):
-        """Which singularity each q (..., 6) is at, within tol: {"wrist": axes 2, 3, 4, 6
-        parallel (sin of their angle <= tol), "elbow": the forearm and upper arm aligned
+        """Which singularity each q (..., 6) is at, within tol: {"wrist": axis 6 lined up with
+        axis 4 (axes 2, 3, 4 on a UR arm; sin of their angle <= tol), "elbow": the forearm
+        and upper arm aligned
         (sin <= tol), "shoulder": the wrist centre within tol metres of the plane of axes 1
         and 2}, each a (...) bool array. The default tol allows for IK answers at a fold,
         whose joints move as the square root of the pose's rounding."""
@@ -410,10 +414,12 @@ class Robot:
         return s["wrist"] | s["elbow"] | s["shoulder"]
 
     def configuration(self, q):
-        """Names of the configuration of q (6,) or (..., 6): "shoulder front|back, elbow
-        up|down, wrist down|up", by the signs of the singular measures, named after UR's
-        ready pose (0, -90, 90, -90, -90, 0) deg ("shoulder front, elbow up, wrist down").
-        Exactly at a singularity that part is "singular". A (...) array of str."""
+        """Names of the configuration of q (6,) or (..., 6), by the signs of the singular
+        measures: on a UR arm "shoulder front|back, elbow up|down, wrist down|up", named after
+        UR's ready pose (0, -90, 90, -90, -90, 0) deg ("shoulder front, elbow up, wrist
+        down"); on a spherical-wrist arm "shoulder front|back, elbow up|down, wrist no
+        flip|flip" (spherical_family.reference_signs says which side is which). Exactly at a
+        singularity that part is "singular". A (...) array of str."""
         hooks = self._family_hooks("configuration")
         q, leading = v.stacked(q, "q", (self.dof,))
         out = hooks.configuration(self.nominal, q)

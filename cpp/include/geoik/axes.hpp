@@ -5,6 +5,13 @@
 
 namespace geoik {
 
+/// A unit vector perpendicular to the unit vector h.
+template <typename T> Vec3<T> perpendicular(const Vec3<T>& h) {
+  int i;
+  h.cwiseAbs().minCoeff(&i);  // the coordinate axis least aligned with h
+  return h.cross(Vec3<T>::Unit(i)).normalized();
+}
+
 /// Origin of joint i (0-based) in the base frame at q = 0: p_01 + p_12 + ... + p_{i-1,i}.
 template <typename T, int N> Vec3<T> joint_origin(const Kinematics<T, N>& kin, int i) {
   return kin.P.leftCols(i + 1).rowwise().sum();

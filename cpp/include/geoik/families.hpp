@@ -5,11 +5,12 @@
 
 #include <tuple>
 
+#include "geoik/families/spherical_two_parallel.hpp"
 #include "geoik/families/ur.hpp"
 
 namespace geoik {
 
-using Families = std::tuple<URFamily>;
+using Families = std::tuple<URFamily, SphericalTwoParallelFamily>;
 
 /// Calls f(Family{}) for every registered family, in registry order.
 template <typename F> void for_each_family(F&& f) {

@@ -11,8 +11,11 @@
 #include <cstddef>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "geoik/lane_math.hpp"
+#include "geoik/solution_set.hpp"
+#include "geoik/types.hpp"
 
 namespace geoik {
 namespace lanes {
@@ -143,6 +146,45 @@ void solve_pose(const Solver& solver, const T* R, const T* p, int branch, T* Q, 
     }
   }
 }
+
+/// The calls every family solver offers on top of its lane code (Derived has max_solutions,
+/// dof, solve_lanes and solve_branch_lanes): all solutions of one pose, one branch of one
+/// pose, and stacks. Inherited by each solver (CRTP), so each family writes only its chain.
+template <typename Derived, typename T, int M, int N> class PoseCalls {
+ public:
+  using Q = Eigen::Matrix<T, N, 1>;
+
+  /// Every solution of one pose, in the family's branch order.
+  SolutionSet<Q, M> solve(const Mat3<T>& R_0T, const Vec3<T>& p_0T) const {
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
+    std::array<T, M * N> q;
+    std::array<bool, M> is_ls;
+    solve_pose(self(), R.data(), p_0T.data(), -1, q.data(), is_ls.data());
+    SolutionSet<Q, M> out;
+    for (int b = 0; b < M; ++b) out.push_back(Eigen::Map<const Q>(q.data() + N * b), is_ls[b]);
+    return out;
+  }
+
+  /// Solution `branch` (in [0, M)) alone, as solve()[branch] gives it, with its
+  /// least-squares flag: only that branch's subproblems are solved.
+  std::pair<Q, bool> solve_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T, int branch) const {
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
+    Q q;
+    bool is_ls;
+    solve_pose(self(), R.data(), p_0T.data(), branch, q.data(), &is_ls);
+    return {q, is_ls};
+  }
+
+  /// n poses, R (n, 3, 3) row-major and p (n, 3): Q (n, M, N) and is_ls (n, M), or for a
+  /// branch in [0, M) that solution alone, Q (n, N) and is_ls (n,).
+  void solve(std::ptrdiff_t n, const T* R, const T* p, T* Q_out, bool* is_ls,
+             int branch = -1) const {
+    solve_poses(self(), n, R, p, branch, Q_out, is_ls);
+  }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
 
 }  // namespace lanes
 }  // namespace geoik

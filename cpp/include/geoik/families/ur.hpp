@@ -16,21 +16,15 @@
 #include "geoik/frames.hpp"
 #include "geoik/kinematics.hpp"
 #include "geoik/lane_io.hpp"
+#include "geoik/lane_pose.hpp"
+#include "geoik/lane_sp.hpp"
 #include "geoik/lanes.hpp"
+#include "geoik/measures.hpp"
 #include "geoik/presets.hpp"
 #include "geoik/refine.hpp"
 #include "geoik/solution_set.hpp"
 
 namespace geoik {
-
-namespace detail {
-/// A unit vector perpendicular to the unit vector h.
-template <typename T> Vec3<T> perpendicular(const Vec3<T>& h) {
-  int i;
-  h.cwiseAbs().minCoeff(&i);  // the coordinate axis least aligned with h
-  return h.cross(Vec3<T>::Unit(i)).normalized();
-}
-}  // namespace detail
 
 /// Inverse kinematics of a UR-style arm: every q with fwdkin(kin, q) = (R_0T, p_0T).
 /// URSolver holds what does not depend on the pose; ur_ik(kin, R, p) builds one and solves.
@@ -64,7 +58,7 @@ template <typename T> Vec3<T> perpendicular(const Vec3<T>& h) {
 /// Arithmetic: every intermediate angle is carried as its (cos, sin) pair (no sin or cos is
 /// called); the 30 returned angles go through the vectorised atan2 (atan2.hpp) at the end.
 /// Every pose, alone or in a stack, runs the same lane code (lane_io.hpp). No heap.
-template <typename T> class URSolver {
+template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8, 6> {
  public:
   static constexpr int max_solutions = 8, dof = 6;
   using Scalar = T;
@@ -88,25 +82,10 @@ template <typename T> class URSolver {
     h12_ = h1_.dot(h2_);
     g1_c_ = h2_ - h12_ * h1_;
     b1_ = h2_.dot(p_23_ + p_34_ + p_45_);
-    // q5: h2^T R(h5, q5) h6 = h2.v, SP4 with a_s = h2.(h5 x h6), a_c = -h2.(h5 x (h5 x h6)),
-    // in its spherical form: w = R(h5, q5) h6 runs on a cone about h5 (half-angle beta) and
-    // h2 is gamma from h5, so the angle phi between h2 and w obeys the haversine law
-    //   hav(phi) = hav(gamma - beta) + sin(gamma) sin(beta) hav(delta),
-    // delta the turn from q5_A = atan2(a_s, a_c), where w is nearest h2: the roots are
-    // q5_A +- delta. hav(phi) comes from ||h2 x v|| and h2.v without cancellation, so q5 keeps
-    // its digits next to the wrist singularity (the plain SP4 form |A|^2 - b^2 loses half of
-    // them there, and a wrist 2e-10 rad from perpendicular then missed its pose by 3e-8 rad).
-    const Vec3<T> h5xh6 = h5_.cross(h6_);
-    const T a5_s = h2_.dot(h5xh6), a5_c = -h2_.dot(h5_.cross(h5xh6));
-    const T norm_A = std::max(std::sqrt(a5_s * a5_s + a5_c * a5_c), std::numeric_limits<T>::min());
-    c5_A_ = a5_c / norm_A, s5_A_ = a5_s / norm_A;
-    const T gamma = std::atan2(h2_.cross(h5_).norm(), h2_.dot(h5_));
-    const T beta = std::atan2(h5_.cross(h6_).norm(), h5_.dot(h6_));
-    hav5_min_ = std::sin(T(0.5) * (gamma - beta)) * std::sin(T(0.5) * (gamma - beta));
-    cos5_max_ = std::cos(T(0.5) * (gamma + beta)) * std::cos(T(0.5) * (gamma + beta));
-    hav5_scale_ = T(1) / norm_A;  // 1 / (sin(gamma) sin(beta)) = 1 / |A|
-    hav5_tol_ = T(0.5) * eps_ * hav5_scale_;
-    x6_ = detail::perpendicular(h6_);
+    // q5: h2^T R(h5, q5) h6 = h2.v, SP4 in its spherical form (lanes::Cone), so q5 keeps
+    // its digits next to the wrist singularity.
+    q5_ = lanes::Cone<T>(h2_, h5_, h6_);
+    x6_ = perpendicular(h6_);
     y6_ = h6_.cross(x6_);
     // q3 by Subproblem 3, ||R_23 p_34 + p_23|| = ||d||: SP4 with h = p_23, p = -p_34, k = h2,
     // whose coefficients do not depend on the pose; b = (l2_23 + l2_34 - ||d||^2) / 2 - b3.
@@ -130,33 +109,8 @@ template <typename T> class URSolver {
   const Kinematics<T>& kin() const { return kin_; }
   const std::array<T, 6>& sign() const { return sign_; }
 
-  /// All 8 solutions of one pose, in the order 4*b1 + 2*b5 + b3.
-  SolutionSet<Vec6<T>, 8> solve(const Mat3<T>& R_0T, const Vec3<T>& p_0T) const {
-    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
-    std::array<T, 48> Q;
-    std::array<bool, 8> is_ls;
-    lanes::solve_pose(*this, R.data(), p_0T.data(), -1, Q.data(), is_ls.data());
-    SolutionSet<Vec6<T>, 8> out;
-    for (int b = 0; b < 8; ++b) out.push_back(Eigen::Map<const Vec6<T>>(Q.data() + 6 * b), is_ls[b]);
-    return out;
-  }
-
-  /// Solution 4*b1 + 2*b5 + b3 alone (branch in [0, 8)), as solve()[branch] gives it, with
-  /// its least-squares flag: only that branch's subproblems are solved.
-  std::pair<Vec6<T>, bool> solve_branch(const Mat3<T>& R_0T, const Vec3<T>& p_0T,
-                                        int branch) const {
-    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> R = R_0T;
-    Vec6<T> q;
-    bool is_ls;
-    lanes::solve_pose(*this, R.data(), p_0T.data(), branch, q.data(), &is_ls);
-    return {q, is_ls};
-  }
-
-  /// n poses, R (n, 3, 3) row-major and p (n, 3): Q (n, 8, 6) and is_ls (n, 8), or for a
-  /// branch in [0, 8) that solution alone, Q (n, 6) and is_ls (n,).
-  void solve(std::ptrdiff_t n, const T* R, const T* p, T* Q, bool* is_ls, int branch = -1) const {
-    lanes::solve_poses(*this, n, R, p, branch, Q, is_ls);
-  }
+  // solve(R_0T, p_0T): all 8 solutions in the order 4*b1 + 2*b5 + b3; solve_branch(R_0T,
+  // p_0T, b): solution b alone; solve(n, R, p, Q, is_ls, branch): stacks (lanes::PoseCalls).
 
   /// Every solution of one pose per lane (lane_io.hpp calls this).
   template <typename P>
@@ -252,72 +206,9 @@ template <typename T> class URSolver {
       if (sign_[j] < T(0)) q[j] = -q[j];
   }
 
-  /// Subproblem 4, a_s sin + a_c cos = b with residual tolerance t, per lane (detail::sp4_case
-  /// and sp4_pairs_xi): a least-squares lane has xi = 0, where both roots are its one root,
-  /// flagged in ls.
-  template <typename P> struct Roots {
-    lanes::CS<T, P> r[2];
-    lanes::Pack<T, P> ls;
-  };
-  template <typename P>
-  static Roots<P> sp4(lanes::Pack<T, P> a_s, lanes::Pack<T, P> a_c, lanes::Pack<T, P> b,
-                      lanes::Pack<T, P> t) {
+  template <typename P> lanes::Roots<T, P> solve_q3(const lanes::V3<T, P>& d) const {
     using Pk = lanes::Pack<T, P>;
-    const Pk zero = Pk::all(T(0));
-    const Pk norm_A2 = a_s * a_s + a_c * a_c;
-    const Pk excess = lanes::abs(b) - t;
-    const Pk ls = lanes::less(zero, excess) & lanes::less(norm_A2, excess * excess);
-    // A least-squares lane has b^2 > |A|^2, so its xi is 0 too: its one root, twice.
-    const Pk xi = lanes::sqrt(lanes::max(norm_A2 - b * b, zero));
-    return roots_xi(a_s, a_c, b, xi, ls);
-  }
-  /// (sin, cos) = b (a_s, a_c) +- xi (a_c, -a_s), both of norm sqrt((b^2 + xi^2) |A|^2).
-  template <typename P>
-  static Roots<P> roots_xi(lanes::Pack<T, P> a_s, lanes::Pack<T, P> a_c, lanes::Pack<T, P> b,
-                           lanes::Pack<T, P> xi, lanes::Pack<T, P> ls) {
-    using Pk = lanes::Pack<T, P>;
-    const Pk n2 = (b * b + xi * xi) * (a_s * a_s + a_c * a_c);
-    const Pk ok = lanes::less(Pk::all(T(0)), n2);
-    const Pk inv = T(1) / lanes::sqrt(lanes::select(ok, n2, Pk::all(T(1))));
-    const auto unit = [&](Pk c, Pk s) {  // (1, 0) for a zero direction, as atan2(0, 0) = 0
-      return lanes::CS<T, P>{lanes::select(ok, c * inv, Pk::all(T(1))),
-                             lanes::select(ok, s * inv, Pk::all(T(0)))};
-    };
-    return {{unit(b * a_c - xi * a_s, b * a_s + xi * a_c),
-             unit(b * a_c + xi * a_s, b * a_s - xi * a_c)},
-            ls};
-  }
-
-  /// q5 = q5_A +- delta, from its half-angle sines and cosines
-  ///   sin^2(delta / 2) = (hav(phi) - hav(gamma - beta)) / |A|,
-  ///   cos^2(delta / 2) = (cos^2(phi / 2) - cos^2((gamma + beta) / 2)) / |A|,
-  /// each written without cancellation: hav(phi) = sin^2 phi / (2 (1 + cos phi)) where
-  /// cos phi >= 0, cos^2(phi / 2) = sin^2 phi / (2 (1 - cos phi)) where cos phi < 0. So q5 keeps
-  /// its digits at both wrist singularities (delta near 0 and near pi). Either square below
-  /// zero by more than the tolerance: least-squares, w as near v as the cone allows.
-  template <typename P> Roots<P> solve_q5(lanes::Pack<T, P> cos_phi, lanes::Pack<T, P> sin2_phi) const {
-    using Pk = lanes::Pack<T, P>;
-    const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
-    const Pk near = lanes::less_equal(zero, cos_phi);  // nearer h2 than -h2
-    const Pk t = sin2_phi / (T(2) * (one + lanes::abs(cos_phi)));  // the small one of the two
-    const Pk hav_phi = lanes::select(near, t, T(0.5) * (one - cos_phi));
-    const Pk cos2_phi = lanes::select(near, T(0.5) * (one + cos_phi), t);
-    const Pk u = (hav_phi - hav5_min_) * hav5_scale_;   // sin^2(delta / 2)
-    const Pk w = (cos2_phi - cos5_max_) * hav5_scale_;  // cos^2(delta / 2)
-    const Pk tol = Pk::all(-hav5_tol_);
-    const Pk ls = lanes::less(u, tol) | lanes::less(w, tol);
-    const Pk su = lanes::max(u, zero), sw = lanes::max(w, zero);
-    const Pk n = su + sw;  // 1 to rounding; dividing by it keeps (c, s) a unit pair
-    const Pk inv = T(1) / lanes::select(lanes::less(zero, n), n, one);
-    const Pk c = (sw - su) * inv, s = T(2) * lanes::sqrt(su * sw) * inv;
-    return {{{c5_A_ * c - s5_A_ * s, s5_A_ * c + c5_A_ * s},
-             {c5_A_ * c + s5_A_ * s, s5_A_ * c - c5_A_ * s}},
-            ls};
-  }
-
-  template <typename P> Roots<P> solve_q3(const lanes::V3<T, P>& d) const {
-    using Pk = lanes::Pack<T, P>;
-    return sp4(Pk::all(a3_s_), Pk::all(a3_c_), half_l2_ - T(0.5) * lanes::squared_norm(d) - b3_,
+    return lanes::sp4(Pk::all(a3_s_), Pk::all(a3_c_), half_l2_ - T(0.5) * lanes::squared_norm(d) - b3_,
                Pk::all(t3_));
   }
 
@@ -333,7 +224,7 @@ template <typename T> class URSolver {
     using V3 = lanes::V3<T, P>;
     using CS = lanes::CS<T, P>;
     constexpr int roots = per_lane ? 1 : 2;
-    const auto pick = [&](const Roots<P>& r, int bit, int b) {
+    const auto pick = [&](const lanes::Roots<T, P>& r, int bit, int b) {
       if constexpr (per_lane)
         return CS{lanes::select(bits[bit], r.r[1].c, r.r[0].c),
                   lanes::select(bits[bit], r.r[1].s, r.r[0].s)};
@@ -343,29 +234,14 @@ template <typename T> class URSolver {
     const auto put = [&](int i, const CS& a) { put_xy(i, a.s, a.c); };
     const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
 
-    // R_06 = R_0T R_6T^T, p_06 = p_0T - p_01 - R_06 p_6T, and R_06 h6, R_06 x6.
-    const Mat3<T>& R_6T = kin_.R_6T;
-    Pk R_06[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        R_06[r][c] = X.R[r][0] * R_6T(c, 0) + X.R[r][1] * R_6T(c, 1) + X.R[r][2] * R_6T(c, 2);
-    const auto times = [&](const Vec3<T>& v) {
-      return V3{R_06[0][0] * v.x() + R_06[0][1] * v.y() + R_06[0][2] * v.z(),
-                R_06[1][0] * v.x() + R_06[1][1] * v.y() + R_06[1][2] * v.z(),
-                R_06[2][0] * v.x() + R_06[2][1] * v.y() + R_06[2][2] * v.z()};
-    };
-    V3 p_06 = X.p - V3::all(Vec3<T>(kin_.P.col(0))) - times(kin_.P.col(6));
-    // A wrist centre beyond far_ is pulled in to far_ along its direction (by its largest
-    // coordinate, so nothing is squared that could overflow) and flagged: far beyond reach
-    // means least-squares.
-    const Pk extent = lanes::max(lanes::max(lanes::abs(p_06.x), lanes::abs(p_06.y)),
-                                 lanes::abs(p_06.z));
-    const Pk far = lanes::less(Pk::all(far_), extent);
-    if (lanes::any(far)) p_06 = lanes::select(far, far_ / lanes::select(far, extent, one), one) * p_06;
-    const V3 R_06_h6 = times(h6_), R_06_x6 = times(x6_);
+    // Frame 6's pose (R_06, p_06 from joint 1's origin, far poses pulled in), R_06 h6, R_06 x6.
+    const lanes::Pose06<T, P> X6 = lanes::pose06(X, kin_, far_);
+    const V3& p_06 = X6.p;
+    const Pk far = X6.far;
+    const V3 R_06_h6 = X6.times(h6_), R_06_x6 = X6.times(x6_);
 
     const Pk h1_p = lanes::dot(h1_, p_06);
-    const Roots<P> q1 = sp4(lanes::dot(g1_s_, p_06), lanes::dot(g1_c_, p_06), b1_ - h12_ * h1_p,
+    const lanes::Roots<T, P> q1 = lanes::sp4(lanes::dot(g1_s_, p_06), lanes::dot(g1_c_, p_06), b1_ - h12_ * h1_p,
                             fold_ * lanes::sqrt(lanes::squared_norm(p_06)));
     for (int b1 = 0; b1 < roots; ++b1) {
       const CS c1 = pick(q1, 2, b1), c1_inv = c1.inverse();
@@ -376,7 +252,7 @@ template <typename T> class URSolver {
       const V3 u = lanes::rotate(h1_, c1_inv, R_06_x6);    // = R_14 R_45 R_56 x6
       const Pk h2_v = lanes::dot(h2_, v);
       const Pk h2xv2 = lanes::squared_norm(lanes::cross(h2_, v));  // sin^2 of phi
-      const Roots<P> q5 = solve_q5(h2_v, h2xv2);
+      const lanes::Roots<T, P> q5 = q5_.solve(h2_v, h2xv2);
 
       for (int b5 = 0; b5 < roots; ++b5) {
         const int i15 = 2 * b1 + b5;
@@ -393,13 +269,13 @@ template <typename T> class URSolver {
         const V3 kxw = lanes::cross(h2_, w);
         CS c14 = lanes::unit_pair(-lanes::dot(lanes::cross(h2_, kxw), v), lanes::dot(kxw, v));
         if (lanes::any(singular)) {  // rare: only then the wrist-singular rule's extra work
-          const Roots<P> reach = solve_q3(p_16 - V3::all(p_45_));
+          const lanes::Roots<T, P> reach = solve_q3(p_16 - V3::all(p_45_));
           const Pk a_s = lanes::dot(h2xp45_, p_16);
           const Pk a_c = -lanes::dot(h2_.cross(h2xp45_), p_16);
           const Pk p16_2 = lanes::squared_norm(p_16);
           const Pk b = T(0.5) * (p16_2 + p_45_.squaredNorm() - r_mid2_) -
                        lanes::dot(h2_, p_16) * h2_.dot(p_45_);
-          const CS mid = pick(sp4(a_s, a_c, b, eps_ * lanes::sqrt(p16_2) * p_45_.norm()), 1, b5);
+          const CS mid = pick(lanes::sp4(a_s, a_c, b, eps_ * lanes::sqrt(p16_2) * p_45_.norm()), 1, b5);
           const CS alt{lanes::select(reach.ls, mid.c, one), lanes::select(reach.ls, mid.s, zero)};
           c14 = {lanes::select(singular, alt.c, c14.c), lanes::select(singular, alt.s, c14.s)};
         }
@@ -409,7 +285,7 @@ template <typename T> class URSolver {
         const V3 R_56_x6 = lanes::rotate(h5_, c5.inverse(), lanes::rotate(h2_, c14.inverse(), u));
         put_xy(10 + i15, lanes::dot(y6_, R_56_x6), lanes::dot(x6_, R_56_x6));
         const V3 d = p_16 - lanes::rotate(h2_, c14, p_45_);
-        const Roots<P> q3 = solve_q3(d);
+        const lanes::Roots<T, P> q3 = solve_q3(d);
 
         for (int b3 = 0; b3 < roots; ++b3) {
           const int i = 4 * b1 + 2 * b5 + b3;
@@ -429,38 +305,10 @@ template <typename T> class URSolver {
   Kinematics<T> kin_, user_;
   std::array<T, 6> sign_;
   Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_, h2xp45_;
-  T eps_, fold_, b1_, h12_, c5_A_, s5_A_, hav5_min_, cos5_max_, hav5_scale_, hav5_tol_, a3_s_, a3_c_, b3_,
+  lanes::Cone<T> q5_;
+  T eps_, fold_, b1_, h12_, a3_s_, a3_c_, b3_,
       half_l2_, t3_, r_mid2_, far_, polish_tol_p_, inv_size_;
 };
-
-/// How far q is from each of the three singularities of a UR-style arm, as signed measures
-/// that vanish there and change sign across it. Their signs name the branch: each pair of
-/// branches that one branch bit separates lies on the two sides of one of them.
-template <typename T, typename P = typename lanes::Pack<T>::Packet> struct URMeasures {
-  lanes::Pack<T, P> wrist;     // (h2 x h6).h5: sine of the angle between axes 2 and 6
-  lanes::Pack<T, P> elbow;     // sine of the angle from upper arm to forearm about axis 2
-  lanes::Pack<T, P> shoulder;  // wrist centre's signed distance (m) from the plane of axes 1, 2
-};
-
-/// The measures per lane (Robot.singular_measures in Python). Meant for UR-form
-/// kinematics (axis 2 stands for 3 and 4); on a nearly UR arm they are nearly its own.
-template <typename T, typename P>
-URMeasures<T, P> ur_measures(const Kinematics<T>& kin, const lanes::Joints<T, P>& q) {
-  using Pk = lanes::Pack<T, P>;
-  using V3 = lanes::V3<T, P>;
-  const lanes::FramesLanes<T, P> f = lanes::frames(kin, q);
-  const V3& h2 = f.h[1];
-  const auto perp = [&](const V3& x) { return x - lanes::dot(x, h2) * h2; };
-  const V3 upper = perp(f.o[2] - f.o[1]), fore = perp(f.o[3] - f.o[2]);
-  const Pk lengths = lanes::max(lanes::sqrt(lanes::squared_norm(upper)) *
-                                    lanes::sqrt(lanes::squared_norm(fore)),
-                                Pk::all(std::numeric_limits<T>::min()));
-  V3 normal = lanes::cross(f.h[0], h2);
-  normal = (T(1) / lanes::sqrt(lanes::squared_norm(normal))) * normal;
-  return {lanes::dot(lanes::cross(h2, f.h[5]), f.h[4]),
-          lanes::dot(lanes::cross(upper, fore), h2) / lengths,
-          lanes::dot(normal, f.o[4] - f.o[0])};
-}
 
 /// The UR family's description, for the registry (families.hpp) and the near-family path.
 struct URFamily {
@@ -567,11 +415,12 @@ struct URFamily {
   template <typename T, typename P>
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
                                                    const lanes::Joints<T, P>& q, T size) {
-    const URMeasures<T, P> m = ur_measures(nominal, q);
+    const ArmMeasures<T, P> m = arm_measures(nominal, q, wrist_axis, elbow_axis);
     // The shoulder's distance over the arm's size, so the check's band is scale-free too.
     return {m.wrist, m.elbow, m.shoulder * (T(1) / size)};
   }
   static constexpr int measure_count = 3;
+  static constexpr int wrist_axis = 1, elbow_axis = 1;  // axis 2 for 3 and 4 (arm_measures)
 
   /// An arm of the family, for the contract tests: the UR3e (robots::ur3e).
   template <typename T> static Kinematics<T> example() { return robots::ur3e<T>(); }
@@ -581,6 +430,13 @@ struct URFamily {
 }  // namespace geoik
 
 namespace geoik {
+/// The UR family's singular measures (measures.hpp) per lane, on UR-form kinematics (axis 2
+/// stands for 3 and 4); on a nearly UR arm they are nearly its own.
+template <typename T, typename P>
+ArmMeasures<T, P> ur_measures(const Kinematics<T>& kin, const lanes::Joints<T, P>& q) {
+  return arm_measures(kin, q, URFamily::wrist_axis, URFamily::elbow_axis);
+}
+
 /// All 8 solutions for kinematics in UR form (URFamily::form): URSolver<T>(kin).solve(R_0T,
 /// p_0T). Keep a URSolver, or URFamily::solver(kin) for any UR-style kin, to solve many poses.
 template <typename T>

@@ -1,0 +1,115 @@
+/// The subproblems as the family solvers use them, over the lane type (lanes.hpp): angles
+/// carried as (cos, sin) pairs, every root of every lane computed, least-squares lanes
+/// flagged in a mask. Subproblem 4 (a circle and a plane) and its spherical form (a cone
+/// about one axis seen from another, where a wrist's middle joint comes from).
+#pragma once
+
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geoik/lanes.hpp"
+
+namespace geoik {
+namespace lanes {
+
+/// The two roots of a subproblem per lane, and the lanes that have only a least-squares
+/// root (both entries carry it then).
+template <typename T, typename P> struct Roots {
+  CS<T, P> r[2];
+  Pack<T, P> ls;
+};
+
+/// (sin, cos) = b (a_s, a_c) +- xi (a_c, -a_s), both of norm sqrt((b^2 + xi^2) |A|^2);
+/// (1, 0) where that norm is zero, as atan2(0, 0) = 0.
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Roots<T, P> roots_xi(Pack<T, P> a_s, Pack<T, P> a_c, Pack<T, P> b,
+                                         Pack<T, P> xi, Pack<T, P> ls) {
+  using Pk = Pack<T, P>;
+  const Pk n2 = (b * b + xi * xi) * (a_s * a_s + a_c * a_c);
+  const Pk ok = less(Pk::all(T(0)), n2);
+  const Pk inv = T(1) / sqrt(select(ok, n2, Pk::all(T(1))));
+  const auto unit = [&](Pk c, Pk s) {
+    return CS<T, P>{select(ok, c * inv, Pk::all(T(1))), select(ok, s * inv, Pk::all(T(0)))};
+  };
+  return {{unit(b * a_c - xi * a_s, b * a_s + xi * a_c), unit(b * a_c + xi * a_s, b * a_s - xi * a_c)},
+          ls};
+}
+
+/// Subproblem 4, a_s sin + a_c cos = b with residual tolerance t, per lane: exact when
+/// |b| <= |A| + t (the offset xi = sqrt(|A|^2 - b^2) clamped at 0, a double root at the
+/// tangent), else least-squares, xi = 0: its one root, twice.
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Roots<T, P> sp4(Pack<T, P> a_s, Pack<T, P> a_c, Pack<T, P> b, Pack<T, P> t) {
+  using Pk = Pack<T, P>;
+  const Pk zero = Pk::all(T(0));
+  const Pk norm_A2 = a_s * a_s + a_c * a_c;
+  const Pk excess = abs(b) - t;
+  const Pk ls = less(zero, excess) & less(norm_A2, excess * excess);
+  const Pk xi = sqrt(max(norm_A2 - b * b, zero));
+  return roots_xi(a_s, a_c, b, xi, ls);
+}
+
+/// Subproblem 4 in its spherical form: the angle q with k^T R(h, q) u = k^T v for unit
+/// vectors k, h, u (the arm's constants) and v (the pose's). w = R(h, q) u runs on a cone
+/// about h (half-angle beta) and k is gamma from h, so the angle phi between k and w obeys
+/// the haversine law
+///   hav(phi) = hav(gamma - beta) + sin(gamma) sin(beta) hav(delta),
+/// delta the turn from q_A, where w is nearest k: the roots are q_A +- delta. hav(phi) comes
+/// from ||k x v|| and k.v without cancellation, so q keeps its digits next to the
+/// singularity w = +-k (the plain form |A|^2 - b^2 loses half of them there: a UR wrist
+/// 2e-10 rad from perpendicular then missed its pose by 3e-8 rad).
+template <typename T> class Cone {
+ public:
+  Cone() = default;
+  Cone(const Vec3<T>& k, const Vec3<T>& h, const Vec3<T>& u) {
+    // SP4 coefficients of k^T R(h, q) u: a_s = k.(h x u), a_c = -k.(h x (h x u)).
+    const Vec3<T> hxu = h.cross(u);
+    const T a_s = k.dot(hxu), a_c = -k.dot(h.cross(hxu));
+    const T norm_A = std::max(std::sqrt(a_s * a_s + a_c * a_c), std::numeric_limits<T>::min());
+    c_A_ = a_c / norm_A, s_A_ = a_s / norm_A;
+    const T gamma = std::atan2(k.cross(h).norm(), k.dot(h));
+    const T beta = std::atan2(h.cross(u).norm(), h.dot(u));
+    hav_min_ = std::sin(T(0.5) * (gamma - beta)) * std::sin(T(0.5) * (gamma - beta));
+    cos_max_ = std::cos(T(0.5) * (gamma + beta)) * std::cos(T(0.5) * (gamma + beta));
+    scale_ = T(1) / norm_A;  // 1 / (sin(gamma) sin(beta)) = 1 / |A|
+    tol_ = T(0.5) * tol<T>() * scale_;
+  }
+
+  /// q = q_A +- delta from cos phi = k.v and sin^2 phi = ||k x v||^2, by the half-angle
+  /// sines and cosines of delta,
+  ///   sin^2(delta / 2) = (hav(phi) - hav(gamma - beta)) / |A|,
+  ///   cos^2(delta / 2) = (cos^2(phi / 2) - cos^2((gamma + beta) / 2)) / |A|,
+  /// each written without cancellation: hav(phi) = sin^2 phi / (2 (1 + cos phi)) where
+  /// cos phi >= 0, cos^2(phi / 2) = sin^2 phi / (2 (1 - cos phi)) where cos phi < 0, so q
+  /// keeps its digits at both singularities (delta near 0 and near pi). Either square below
+  /// zero by more than the tolerance: least-squares, w as near v as the cone allows.
+  template <typename P> Roots<T, P> solve(Pack<T, P> cos_phi, Pack<T, P> sin2_phi) const {
+    using Pk = Pack<T, P>;
+    const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+    const Pk near = less_equal(zero, cos_phi);  // nearer k than -k
+    const Pk t = sin2_phi / (T(2) * (one + abs(cos_phi)));  // the small one of the two
+    const Pk hav_phi = select(near, t, T(0.5) * (one - cos_phi));
+    const Pk cos2_phi = select(near, T(0.5) * (one + cos_phi), t);
+    const Pk u = (hav_phi - hav_min_) * scale_;   // sin^2(delta / 2)
+    const Pk w = (cos2_phi - cos_max_) * scale_;  // cos^2(delta / 2)
+    const Pk tol = Pk::all(-tol_);
+    const Pk ls = less(u, tol) | less(w, tol);
+    const Pk su = max(u, zero), sw = max(w, zero);
+    const Pk n = su + sw;  // 1 to rounding; dividing by it keeps (c, s) a unit pair
+    const Pk inv = T(1) / select(less(zero, n), n, one);
+    const Pk c = (sw - su) * inv, s = T(2) * sqrt(su * sw) * inv;
+    return {{{c_A_ * c - s_A_ * s, s_A_ * c + c_A_ * s}, {c_A_ * c + s_A_ * s, s_A_ * c - c_A_ * s}},
+            ls};
+  }
+
+ private:
+  T c_A_ = 1, s_A_ = 0, hav_min_ = 0, cos_max_ = 0, scale_ = 1, tol_ = 0;
+};
+
+}  // namespace lanes
+}  // namespace geoik
+
+#include "geoik/detail/warnings_pop.hpp"
