@@ -20,3 +20,15 @@ def reference_kin(robot):
 
 
 ALL_ROBOTS = geoik.robots()
+
+
+def perturbed_kin(kin, rng, angle_deg=0.2, length=2e-3):
+    """kin as a factory calibration leaves it: each axis tilted by a Gaussian angle_deg
+    about a random perpendicular, each displacement moved by Gaussian length (m)."""
+    H, P = kin.H.copy(), kin.P + rng.normal(scale=length, size=kin.P.shape)
+    for j in range(H.shape[1]):
+        tilt = np.cross(H[:, j], random_unit(rng))
+        tilt *= np.deg2rad(rng.normal(scale=angle_deg)) / np.linalg.norm(tilt)
+        H[:, j] = geoik.kinematics.rot_stack(tilt / np.linalg.norm(tilt),
+                                             np.linalg.norm(tilt)) @ H[:, j]
+    return geoik.Kinematics(H, P, kin.R_6T)

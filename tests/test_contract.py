@@ -24,6 +24,7 @@ import pytest
 
 import geoik
 from geoik.metrics import rotation_angle, wrapped
+from helpers import perturbed_kin
 
 URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
 
@@ -39,6 +40,9 @@ def _arms():
             pass  # no family for it yet: the industrial-arms and every-6R issues
     arms.append(("ur10e calibrated",
                  geoik.Robot.from_dh(*geoik.perturbed_dh("ur10e", np.random.default_rng(3)))))
+    kuka = geoik.Robot.from_urdf(os.path.join(URDF_DIR, "kuka_kr6_r900.urdf")).kin
+    arms.append(("kuka_kr6_r900 calibrated",
+                 geoik.Robot(perturbed_kin(kuka, np.random.default_rng(4)))))
     return arms
 
 

@@ -12,6 +12,7 @@ from .kinematics import fwdkin, rot, rot_stack
 
 WORDS = (("wrist", "no flip", "flip"), ("elbow", "up", "down"), ("shoulder", "front", "back"))
 UP = np.array([0.0, 0.0, 1.0])  # the base frame's z: "up" for an arm on the floor
+EXACT_TOL = 1e-12  # rad: a wrist-singular member chosen for a seed reproduces the pose to this
 
 
 def reference_signs(family, kin):
@@ -68,8 +69,8 @@ def toward_seed(robot, poses, Q, is_ls, seed, distance):
     the singularity itself) reach the pose for every t, and the position does not depend on
     them. t is searched on a grid of 64 and by golden sections around the best, with the
     members that line q4 or q6 up with the seed's as candidates; a member counts only where
-    it reproduces the pose as well as the solution it replaces (beside the singularity, the
-    family holds only to |sin q5|)."""
+    it reproduces the pose's orientation to EXACT_TOL, or as well as the solution it
+    replaces (beside the singularity the family holds only to |sin q5|)."""
     kin = robot.nominal
     wrist = np.abs(arm_measures.measures(robot.family.name, kin, Q.reshape(-1, 6))[0])
     singular = (wrist.reshape(Q.shape[:2]) <= 1e-6) & ~is_ls
@@ -101,7 +102,7 @@ def toward_seed(robot, poses, Q, is_ls, seed, distance):
 
         def cost(t):
             q = members(t)
-            ok = _orientation_error(robot, q, R[i]) <= base_error + 1e-13
+            ok = _orientation_error(robot, q, R[i]) <= max(base_error, EXACT_TOL)
             return np.where(ok, [distance(row, i) for row in q], np.inf)
 
         grid = np.concatenate([np.linspace(-np.pi, np.pi, 64, endpoint=False),

@@ -41,7 +41,7 @@ namespace geoik {
 /// lateral offset h2^T (p_12 + p_23 + p_34) allows, q3 when the elbow cannot reach it. Angles
 /// in [-pi, pi].
 /// Singular poses: the shoulder (centre on axis 1, no lateral offset): every q1 places it, the
-/// two shoulder branches take q1 = 0 and pi; the wrist (q5 = 0): q4 = 0 and q6 completes the
+/// two shoulder branches take q1 half a turn apart (0 and pi on the axis exactly); the wrist (q5 = 0): q4 = 0 and q6 completes the
 /// orientation; shoulder and elbow folds (tangent cases of q1 and q3): the double root twice,
 /// flagged exact within a relative 1e-12. A pose whose centre is more than 1e6 arm sizes away
 /// is pulled in along its direction and flagged.
@@ -161,12 +161,13 @@ class SphericalTwoParallelSolver
     const V3 R_06_h6 = X6.times(h6_), R_06_x6 = X6.times(wrist_.x6());
 
     const Pk a1_s = lanes::dot(g1_s_, p_06), a1_c = lanes::dot(g1_c_, p_06);
-    lanes::Roots<T, P> q1 = lanes::sp4(a1_s, a1_c, b1_ - h12_ * lanes::dot(h1_, p_06),
-                                       fold_ * lanes::sqrt(lanes::squared_norm(p_06)));
-    // The centre on axis 1 with no lateral offset: every q1 places it; the shoulder's two
-    // branches take 0 and pi (front and back), which both solve the pose.
-    const Pk free = lanes::less_equal(a1_s * a1_s + a1_c * a1_c, zero) & lanes::lnot(q1.ls);
-    if (lanes::any(free)) q1.r[1] = {lanes::select(free, -one, q1.r[1].c), lanes::select(free, zero, q1.r[1].s)};
+    const Pk t1 = fold_ * lanes::sqrt(lanes::squared_norm(p_06));
+    lanes::Roots<T, P> q1 = lanes::sp4(a1_s, a1_c, b1_ - h12_ * lanes::dot(h1_, p_06), t1);
+    // The centre on axis 1 (within the tolerance) with no lateral offset: every q1 places
+    // it; the shoulder's two branches take half a turn apart (front and back), both exact.
+    const Pk free = lanes::less_equal(a1_s * a1_s + a1_c * a1_c, t1 * t1) & lanes::lnot(q1.ls);
+    if (lanes::any(free))
+      q1.r[1] = {lanes::select(free, -q1.r[0].c, q1.r[1].c), lanes::select(free, -q1.r[0].s, q1.r[1].s)};
 
     for (int b1 = 0; b1 < roots; ++b1) {
       const CS c1 = pick(q1, 2, b1), c1_inv = c1.inverse();
