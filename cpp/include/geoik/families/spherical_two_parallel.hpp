@@ -154,7 +154,6 @@ class SphericalTwoParallelSolver
         return r.r[b];
     };
     const auto put = [&](int i, const CS& c) { put_xy(i, c.s, c.c); };
-    const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
 
     const lanes::Pose06<T, P> X6 = lanes::pose06(X, kin_, far_);
     const V3& p_06 = X6.p;  // the wrist centre from joint 1's origin
