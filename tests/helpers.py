@@ -19,4 +19,4 @@ def reference_kin(robot):
     return ref.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
 
 
-ALL_ROBOTS = geoik.robots()
+ALL_ROBOTS = geoik.robots(kind="dh")  # the UR presets (UR-specific tests); tests/test_presets.py covers the rest

@@ -237,7 +237,7 @@ def test_path_through_the_wrist_singularity_of_a_calibrated_arm():
     np.testing.assert_allclose(path.q, q, atol=1e-7)
 
 
-@pytest.mark.parametrize("name", geoik.robots())
+@pytest.mark.parametrize("name", geoik.robots(kind="dh"))
 def test_every_preset_calibrated(name):
     # Measured, 500 poses x 3 calibrations per preset: 99.2-100% found, all within 1e-12.
     robot = geoik.Robot.from_dh(*perturbed_dh(name, np.random.default_rng(75)))

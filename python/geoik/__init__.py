@@ -10,7 +10,7 @@ from .poses import pose_from_rotvec, pose_to_rotvec
 from . import paths
 from .families import FAMILIES, classify, family
 from .arm import CalibratedURRobot, IKRefined, Robot, URRobot, ur_ik
-from .presets import nominal_dh, perturbed_dh, robot, robots, ur_dh
+from .presets import PresetInfo, nominal_dh, perturbed_dh, preset_info, robot, robots, ur_dh
 from .ros_kinematics import load_calibration, ros_kinematics
 from .results import IKAll, IKChoice, IKSolution, IKSolutions
 from .subproblems import sp1, sp2, sp3, sp4
@@ -18,7 +18,8 @@ from .subproblems import sp1, sp2, sp3, sp4
 __version__ = "0.2.0"
 
 __all__ = ["CalibratedURRobot", "FAMILIES", "IKAll", "IKChoice", "IKRefined", "IKSolution",
-           "IKSolutions", "Kinematics", "Robot", "URRobot", "axis_pairs", "classify",
-           "dh_to_kin", "family", "fwdkin", "load_calibration", "nominal_dh", "paths",
-           "perturbed_dh", "pose_from_rotvec", "pose_to_rotvec", "robot", "robots",
+           "IKSolutions", "Kinematics", "PresetInfo", "Robot", "URRobot", "axis_pairs",
+           "classify", "dh_to_kin", "family", "fwdkin", "load_calibration", "nominal_dh",
+           "paths", "perturbed_dh", "pose_from_rotvec", "pose_to_rotvec", "preset_info",
+           "robot", "robots",
            "ros_kinematics", "rot", "sp1", "sp2", "sp3", "sp4", "ur_dh", "ur_ik"]
