@@ -1,8 +1,8 @@
 """geoik command line.
 
 geoik evaluate: the seed's evaluation for a preset (accuracy, singular and unreachable poses,
-timing) beside the other UR solvers that are installed; --out DIR writes a Markdown report,
-results.json and plots.
+timing) beside the other solvers that are installed and solve it; --out DIR writes a Markdown
+report, results.json and plots. --robot all: one row per preset (default 2,000 poses each).
 """
 
 import argparse
@@ -70,8 +70,10 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     e = sub.add_parser("evaluate", help="accuracy, singularities, timing, peers")
-    e.add_argument("--robot", default="ur5e", choices=robots(), help="preset (default ur5e)")
-    e.add_argument("--n", type=_positive, default=10_000, help="random joint vectors")
+    e.add_argument("--robot", default="ur5e", choices=robots() + ["all"], metavar="NAME",
+                   help="a preset (geoik.robots()), or all: one row per preset (default ur5e)")
+    e.add_argument("--n", type=_positive, default=None, help="random joint vectors (default "
+                   f"10,000; {evaluate.ALL_N:,} per arm with --robot all)")
     e.add_argument("--seed", type=int, default=0)
     e.add_argument("--out", metavar="DIR", help="write report.md, results.json and plots here")
     e.add_argument("--bench", metavar="PATH", help="geoik_bench executable (default: found "
@@ -86,6 +88,14 @@ def main(argv=None):
         print(f"geoik evaluate: cannot write to --out {args.out}: {why}", file=sys.stderr)
         return 2
     progress = Progress()
+    if args.robot == "all":
+        results = evaluate.evaluate_all(args.n or evaluate.ALL_N, args.seed, progress)
+        progress.close()
+        print(report.markdown_all(results))
+        if args.out:
+            print("Wrote " + ", ".join(report.write_all(results, args.out).values()))
+        return 0
+    args.n = args.n or 10_000
     results, raw = evaluate.evaluate(args.robot, args.n, args.seed, args.bench,
                                      args.bench_repetitions, args.bench_min_time, progress)
     progress.close()

@@ -22,7 +22,7 @@ import numpy as np
 from .. import __version__, metrics
 from ..paths import line
 from ..poses import transform
-from ..presets import robot as preset, robots
+from ..presets import preset_info, robot as preset, robots, sample_q
 from . import microbench, peers, posesets
 from .calibrated import calibrated
 from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
@@ -152,7 +152,8 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     progress(stage, done, total) is called as each stage starts."""
     robot = preset(name)
     solver_list, found, missing = solvers(robot)
-    total = len(solver_list) + 10  # seed checks, presets, 5 pose sets, calibrated, 2 timings
+    sets, not_made = posesets.boundary_sets(robot, max(n // 10, 10), seed + 2)
+    total = len(solver_list) + len(sets) + 5  # seed checks, presets, sets, calibrated, 2 timings
     count = iter(range(total))
 
     def stage(text):
@@ -165,36 +166,51 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     ur5e = preset("ur5e")
     results["simulator"] = [{"q_deg": q, "p_mm": (ur5e.fk(np.deg2rad(q))[1] * 1000).tolist(),
                              "simulator_mm": p_mm} for q, p_mm in SIMULATOR]
+    results["family"] = {"name": robot.family.name, "exact": bool(robot.exact),
+                         "bit_names": list(robot.family.bit_names)}
     Q0, ls0 = robot.ik(*robot.fk(np.zeros(6)))
     results["zero_pose"] = {"Q": Q0.tolist(), "is_ls": ls0.tolist()}
 
     results["solvers"] = {s.name: s.version for s in solver_list}
     results["missing_peers"] = missing
-    q_mapping = np.random.default_rng(seed + 1).uniform(-np.pi, np.pi, (100, 6))
+    q_mapping = sample_q(robot, 100, np.random.default_rng(seed + 1))
     results["mapping_error"] = {p.name: float(p.mapping_error(q_mapping)) for p in found}
 
-    q = np.random.default_rng(seed).uniform(-np.pi, np.pi, (n, 6))
+    q = sample_q(robot, n, np.random.default_rng(seed))  # within the joint limits
     results["accuracy"], raw = {}, {}
     for s in solver_list:
         stage(f"accuracy: {s.name}")
         results["accuracy"][s.name], raw[s.name] = accuracy(robot, s, q)
 
     stage("accuracy: every preset")
-    geoik_only = {}
+    geoik_only, no_family = {}, {}
     for other in robots():
-        r = preset(other)
-        geoik_only[other], _ = accuracy(r, Solver("geoik", "", solve_stack=r.ik), q)
+        try:
+            r = preset(other)
+        except ValueError:
+            info = preset_info(other)
+            no_family[other] = f"no family yet (nearest {info.nearest}, gap {info.gap:.3g})"
+            continue
+        q_other = sample_q(r, n, np.random.default_rng(seed))
+        geoik_only[other], _ = accuracy(r, Solver("geoik", "", solve_stack=r.ik), q_other)
     results["presets"] = geoik_only
+    results["presets_without_family"] = no_family
 
     results["boundary"] = {}
-    for s_set in posesets.standard_sets(robot, max(n // 10, 10), seed + 2):
+    results["boundary_not_made"] = not_made
+    for s_set in sets:
         stage(f"boundary: {s_set.name}")
         results["boundary"][s_set.name] = {s.name: boundary(robot, s, s_set)
                                            for s in solver_list}
 
     stage("calibrated arm")
-    results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
-                                       seed=seed + 3)
+    if preset_info(name).kind == "dh":
+        results["calibrated"] = calibrated(name, n=max(n // 5, 10), n_sets=max(n // 30, 10),
+                                           seed=seed + 3)
+    else:
+        results["calibrated"] = None
+        results["calibrated_skipped"] = ("a URDF preset: the calibrated-arm part perturbs "
+                                         "UR's DH table")
 
     raw["path"] = straight_line_path(robot)
     stage("timing: Python")
@@ -213,3 +229,64 @@ def evaluate(name="ur5e", n=10_000, seed=0, bench=None, bench_repetitions=5,
     else:
         results["timing_cpp"] = None
     return results, raw
+
+
+ALL_N = 2000         # `--robot all`: random joint vectors per arm
+ALL_TIMED = 200      # poses timed one per call, per solver and arm
+ALL_RUNS = 3
+
+
+def _preset_row(name, n, seed):
+    """One preset's row of evaluate_all."""
+    info = preset_info(name)
+    row = {"robot": name, "maker": info.maker, "kind": info.kind, "family": info.family,
+           "exact": info.exact, "nearest": info.nearest, "gap": info.gap}
+    if info.family is None:
+        row["note"] = "no family yet"
+        return row
+    robot = preset(name)
+    solver_list, found, missing = solvers(robot)
+    row["missing_peers"] = missing
+    q = sample_q(robot, n, np.random.default_rng(seed))
+    row["mapping_error"] = {p.name: float(p.mapping_error(q[:100])) for p in found}
+    row["solvers"] = {}
+    for s in solver_list:
+        a, _ = accuracy(robot, s, q)
+        worst = [a[k]["max"] for k in ("position", "orientation") if a[k]["max"] is not None]
+        row["solvers"][s.name] = {"success": a["success"], "worst_exact": max(worst, default=None),
+                                  "wrong": a["wrong"], "nan": a["nan"],
+                                  "exact_flagged_ls": 0, "singular_nan": 0,
+                                  "singular_wrong": 0}
+    sets, row["sets_not_made"] = posesets.boundary_sets(robot, max(n // 10, 10), seed + 2)
+    row["sets"] = [s.name for s in sets]
+    for s_set in sets:
+        for s in solver_list:
+            b = boundary(robot, s, s_set)
+            r = row["solvers"][s.name]
+            r["exact_flagged_ls"] += b["exact_flagged_ls"]
+            r["singular_nan"] += b["nan"]
+            r["singular_wrong"] += b["wrong"]
+    R, p = robot.fk(q[:ALL_TIMED])
+    for t in timing(robot, found, R, p, single=ALL_TIMED, runs=ALL_RUNS)["rows"]:
+        if t["mode"] == "single" and t["solver"] in row["solvers"]:
+            row["solvers"][t["solver"]]["ns_per_pose"] = t["ns"]
+    return row
+
+
+def evaluate_all(n=ALL_N, seed=0, progress=lambda stage, done, total: None):
+    """Every preset, one row each (evaluate's measures, condensed): family and fit; per
+    solver (geoik and each peer that solves the arm) the share of generating q recovered,
+    the worst pose error of a solution claimed exact, wrong and NaN answers; on the arm's
+    singular and beyond-reach sets (posesets.boundary_sets) exact solutions flagged
+    least-squares, NaN and wrong; Python time per pose, one pose per call. A preset no family
+    solves gets a row saying so. Returns the results dict."""
+    import time
+    names = robots()
+    t0 = time.perf_counter()
+    rows = []
+    for i, name in enumerate(names):
+        progress(name, i, len(names))
+        rows.append(_preset_row(name, n, seed))
+    return {"robot": "all", "n": n, "seed": seed, "machine": machine(),
+            "tolerances": {"success": SUCCESS_TOL, "valid": VALID_TOL, "exact": EXACT_TOL},
+            "seconds": time.perf_counter() - t0, "rows": rows}

@@ -32,7 +32,7 @@ def _accuracy_row(name, a):
 def markdown(res, plots=()):
     m = res["machine"]
     out = [f"# geoik evaluation: {res['robot']}", "",
-           f"{res['n']:,} random joint vectors in [-pi, pi]^6 (seed {res['seed']}); "
+           f"{res['n']:,} random joint vectors within the joint limits (seed {res['seed']}); "
            f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, NumPy {m['numpy']}.",
            "Solvers: " + ", ".join(f"{k} {v}" for k, v in res["solvers"].items()) + "."]
     for name, why in res["missing_peers"].items():
@@ -47,8 +47,12 @@ def markdown(res, plots=()):
                   [[s["q_deg"], np.round(s["p_mm"], 2).tolist(), s["simulator_mm"]]
                    for s in res["simulator"]])
 
-    out += ["", "## The 8 solutions of the singular pose q = 0", "",
-            "Solution 4*b1 + 2*b5 + b3 (rad):", ""]
+    fam = res.get("family")
+    bits = (f"the bits of the solution's index choose, lowest first: "
+            f"{', '.join(fam['bit_names'])}" if fam else "")
+    out += ["", f"## The {len(res['zero_pose']['Q'])} solutions of the pose q = 0", "",
+            (f"{res['robot']}: family {fam['name']} ({'exact' if fam['exact'] else 'near'}); "
+             if fam else "") + bits + " (rad):", ""]
     out += _table(["#", "q1", "q2", "q3", "q4", "q5", "q6", "flag"],
                   [[i] + [f"{x:.4f}" for x in q] + ["least-squares" if ls else "exact"]
                    for i, (q, ls) in enumerate(zip(res["zero_pose"]["Q"],
@@ -66,6 +70,8 @@ def markdown(res, plots=()):
     out += ["", "geoik on every preset (same joint vectors):", ""]
     out += _table(["robot"] + header[1:],
                   [_accuracy_row(name, a) for name, a in res["presets"].items()])
+    for name, why in res.get("presets_without_family", {}).items():
+        out.append(f"Not solved: {name}, {why}.")
 
     out += ["", "## Singular and unreachable poses", "",
             f"Valid: some solution reproduces the pose within {tol['valid']:g} m and rad. "
@@ -85,9 +91,13 @@ def markdown(res, plots=()):
                          b["exact_flagged_ls"], b["wrong"], b["nan"], extra])
     out += _table(["poses", "solver", "n", "answered", "valid", "exact but flagged LS",
                    "wrong", "NaN", "least-squares answers"], rows)
+    for set_name, why in res.get("boundary_not_made", {}).items():
+        out.append(f"Not made: {set_name}: {why}.")
 
     if res.get("calibrated"):
         out += _calibrated(res["calibrated"])
+    elif res.get("calibrated_skipped"):
+        out += ["", f"Calibrated arm: not run ({res['calibrated_skipped']})."]
 
     out += _timing(res)
     for p in plots:
@@ -247,7 +257,7 @@ def plot_path(path, path_png):
     fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
     s, Q, is_ls = path["s"], path["Q"], path["is_ls"]
     for j, ax in enumerate(axes.flat):
-        for b in range(8):
+        for b in range(Q.shape[1]):
             exact = np.where(is_ls[:, b], np.nan, Q[:, b, j])
             ls = np.where(is_ls[:, b], Q[:, b, j], np.nan)
             line, = ax.plot(s, exact, linewidth=1.3, label=f"branch {b}")
@@ -274,6 +284,62 @@ def write(res, raw, out_dir):
              ("report.md", "results.json", "accuracy.png", "timing.png", "path.png")}
     with open(paths["report.md"], "w") as f:
         f.write(markdown(res, plots=("accuracy.png", "timing.png", "path.png")))
+    with open(paths["results.json"], "w") as f:
+        json.dump(res, f, indent=1)
+    return paths
+
+
+def _cells(solvers, fmt):
+    return "; ".join(f"{name} {fmt(r)}" for name, r in solvers.items())
+
+
+def markdown_all(res):
+    """The `--robot all` report: one row per preset."""
+    m, tol = res["machine"], res["tolerances"]
+    out = [f"# geoik evaluation: every preset", "",
+           f"{res['n']:,} random joint vectors per arm within its joint limits (seed "
+           f"{res['seed']}), {res['n'] // 10 if res['n'] >= 100 else 10:,} per singular or "
+           f"beyond-reach set; {m['cpu']}, {m['cores']} cores, Python {m['python']}. "
+           f"Wall time {res['seconds']:.0f} s.", "",
+           f"Recovered: the generating q is within {tol['success']:g} rad of a solution. "
+           "Worst exact: the largest position (m) or orientation (rad) error of a solution "
+           "not flagged least-squares. Singular sets: exact solutions flagged least-squares "
+           f"(within {tol['exact']:g}) / NaN / wrong (claimed exact, off by more than "
+           f"{tol['valid']:g}), summed over the sets listed. Time: Python, one pose per call, "
+           "the solver's own call (us per pose).", ""]
+    rows = []
+    for r in res["rows"]:
+        if r.get("note"):
+            rows.append([r["robot"], "none", "-", "-", "-", "-", "-",
+                         f"{r['note']} (nearest {r['nearest']}, gap {r['gap']:.3g})"])
+            continue
+        sv = r["solvers"]
+        notes = [f"not made: {k} ({v})" for k, v in r["sets_not_made"].items()]
+        notes += [f"{k}: {v}" for k, v in r["missing_peers"].items()
+                  if not v.startswith("not installed") and k != "ur-analytic-ik"]
+        rows.append([r["robot"], r["family"], "exact" if r["exact"] else "near",
+                     _cells(sv, lambda x: f"{x['success']:.2%}"),
+                     _cells(sv, lambda x: _e(x["worst_exact"], 1)),
+                     _cells(sv, lambda x: f"{x['exact_flagged_ls']}/{x['singular_nan']}/"
+                                          f"{x['singular_wrong']}"),
+                     _cells(sv, lambda x: f"{x['ns_per_pose'] / 1000:.1f}"
+                            if "ns_per_pose" in x else "-"),
+                     "; ".join(notes)])
+    out += _table(["robot", "family", "fit", "recovered", "worst exact", "singular sets: "
+                   "flagged-LS exact / NaN / wrong", "us per pose", "notes"], rows)
+    sets = {tuple(r["sets"]) for r in res["rows"] if "sets" in r}
+    if sets:
+        out += ["", "Singular and beyond-reach sets: " + " | ".join(", ".join(s) for s in sets)
+                + "."]
+    return "\n".join(out) + "\n"
+
+
+def write_all(res, out_dir):
+    """report.md and results.json of evaluate_all in out_dir. Returns the paths."""
+    os.makedirs(out_dir, exist_ok=True)
+    paths = {name: os.path.join(out_dir, name) for name in ("report.md", "results.json")}
+    with open(paths["report.md"], "w") as f:
+        f.write(markdown_all(res))
     with open(paths["results.json"], "w") as f:
         json.dump(res, f, indent=1)
     return paths

@@ -90,6 +90,8 @@ def timing(robot, found, R, p, single=SINGLE, runs=RUNS):
         else:
             r["over_geoik"] = r["ns"] / ours[(r["mode"], r["threads"])]
 
+    if not (robot.family.name == "ur" and robot.exact):  # the reference solves UR form only
+        return {"runs": runs, "method": METHOD, "rows": rows}
     kin = reference.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
     k = min(REFERENCE, len(p))
     fn = _loop(lambda R_i, p_i: reference.ur_ik(kin, R_i, p_i), [(R[i], p[i]) for i in range(k)])
