@@ -2,7 +2,8 @@
 the benchmark JSON is read right, and `geoik evaluate` writes a report that parses.
 
 Nothing here skips: the test extras install the peers and matplotlib, and scripts/setup.sh
-builds the benchmark, so a missing one is a broken set-up and fails, saying how to mend it."""
+builds the benchmark, so a missing one is a broken set-up and fails, saying how to mend it.
+(tests/test_presets.py checks the peers on every preset.)"""
 
 import importlib
 import io
@@ -24,8 +25,9 @@ SETUP = "scripts/setup.sh installs it (or: .venv/bin/python -m pip install '.[te
 
 
 def _peers(robot):
-    """Every peer, bound to robot; fails if any is missing."""
+    """Every peer that supports robot, bound to it; fails if any is not installed."""
     found, missing = peers.available(robot)
+    missing = {name: why for name, why in missing.items() if why.startswith("not installed")}
     if missing:
         pytest.fail("peer solvers missing: " + "; ".join(
             f"{name}: {why}" for name, why in missing.items()) + f". {SETUP}", pytrace=False)
@@ -95,12 +97,34 @@ def test_pose_sets_are_what_they_claim(name):
         np.testing.assert_allclose(out, gap, atol=1e-14)
 
 
+@pytest.mark.parametrize("name", ALL_ROBOTS)
+def test_general_pose_sets_are_what_they_claim_on_the_ur_presets(name):
+    # The sets `geoik evaluate` uses for any arm, checked where a closed form knows the answer.
+    robot = geoik.robot(name)
+    sets, not_made = posesets.boundary_sets(robot, 40, 5)
+    assert not_made == {} and [s.name.split(" (")[0] for s in sets] == [
+        "wrist", "elbow", "shoulder", "beyond reach by 0.001 m", "beyond reach by 0.1 m"]
+    for k, s in enumerate(sets[:3]):
+        assert len(s.q) == 40
+        assert np.abs(robot.singular_measures(s.q)[k]).max() < 1e-12, s.name
+        assert robot.singularities(s.q)[s.name.split(" ")[0]].all()
+    # The farthest wrist point is the closed form's ball; beyond sets are gap outside it.
+    _, ball = _geometry(robot)
+    r_max, _ = posesets.farthest_reach(robot)
+    assert abs(r_max - ball) < 1e-12
+    for s in sets[3:]:
+        out = np.linalg.norm(_wrist_centres(robot, s) - robot.kin.P[:, 0], axis=1) - ball
+        np.testing.assert_allclose(out, s.gap, atol=1e-12)
+
+
 def test_every_peer_is_installed_and_maps_exactly():
-    # The test extras install all three; a mapping checked to 1e-12 on every preset each has.
+    # The test extras install all four; a mapping checked to 1e-12 on every preset each has,
+    # but ssik's UR models, whose URDFs round pi/2 (their kinematics differ by up to 8e-10).
     q = np.random.default_rng(3).uniform(-np.pi, np.pi, (50, 6))
     for name in ALL_ROBOTS:
         for peer in _peers(geoik.robot(name)):
-            assert peer.mapping_error(q) < 1e-12, f"{peer.name} on {name}"
+            tol = peers.SSIK_MATCH if peer.name == "ssik" else 1e-12
+            assert peer.mapping_error(q) < tol, f"{peer.name} on {name}"
             Q, _ = peer.ik(*geoik.robot(name).fk(q[0]))
             assert Q.shape[1] == 6 and len(Q) >= 1
 
@@ -183,11 +207,15 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     assert "## Accuracy" in printed and "| geoik | 100.00% | 8.00 |" in printed
 
     res = json.loads((tmp_path / "results.json").read_text())
-    assert set(res["solvers"]) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik"}
+    assert set(res["solvers"]) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik", "ssik"}
     acc = res["accuracy"]["geoik"]
     assert acc["success"] == 1.0 and acc["wrong"] == 0 and acc["nan"] == 0
     assert acc["position"]["max"] < 1e-12 and acc["orientation"]["max"] < 1e-12
-    assert all(a["success"] == 1.0 for a in res["presets"].values())
+    assert set(res["presets"]) | set(res["presets_without_family"]) == set(geoik.robots())
+    assert all(a["success"] == 1.0 for name, a in res["presets"].items()
+               if geoik.preset_info(name).exact)
+    assert all(why.startswith("no family yet") for why in res["presets_without_family"].values())
+    assert res["boundary_not_made"] == {} and len(res["boundary"]) == 5
     for set_name, by_solver in res["boundary"].items():
         ours = by_solver["geoik"]
         assert ours["answered"] == ours["poses"] and ours["wrong"] == 0 and ours["nan"] == 0
@@ -201,7 +229,8 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     rows = res["timing_python"]["rows"]
     assert all(r["ns"] > 0 and r["measures"] for r in rows)
     single = {r["solver"]: r["poses"] for r in rows if r["mode"] == "single"}
-    assert set(single) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik", "NumPy reference"}
+    assert set(single) == {"geoik", "EAIK", "ik-geo", "ur-analytic-ik", "ssik",
+                           "NumPy reference"}
     assert len({n for name, n in single.items() if name != "NumPy reference"}) == 1
     stacks = {(r["solver"], r["threads"]) for r in rows if r["mode"] == "stack"}
     assert {("geoik", 1), ("EAIK", 1)} <= stacks

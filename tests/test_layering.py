@@ -9,7 +9,7 @@ import sys
 import geoik
 
 ROOT = pathlib.Path(geoik.__file__).parent
-OPTIONAL = {"eaik", "ik_geo", "ur_analytic_ik", "matplotlib"}  # may be imported where used
+OPTIONAL = {"eaik", "ik_geo", "ssik", "ur_analytic_ik", "matplotlib"}  # may be imported where used
 
 
 def _imports(path):

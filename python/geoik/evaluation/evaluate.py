@@ -16,6 +16,7 @@ The tolerances are in rules.py, which the calibrated-arm part (calibrated.py) sh
 
 import os
 import platform
+import time
 
 import numpy as np
 
@@ -280,7 +281,6 @@ def evaluate_all(n=ALL_N, seed=0, progress=lambda stage, done, total: None):
     singular and beyond-reach sets (posesets.boundary_sets) exact solutions flagged
     least-squares, NaN and wrong; Python time per pose, one pose per call. A preset no family
     solves gets a row saying so. Returns the results dict."""
-    import time
     names = robots()
     t0 = time.perf_counter()
     rows = []

@@ -28,6 +28,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from ..kinematics import rot_stack
+from ..presets import sample_q
 from ..subproblems import sp1, sp4
 
 
@@ -133,7 +134,6 @@ def _measure(robot, k, q):
 def _pick_joint(robot, k, rng):
     """The joint along which measure k changes sign for the most random q (lowest index on a
     tie), and for how many of 16; None if the measure never changes sign."""
-    from ..presets import sample_q
     q = sample_q(robot, 16, rng)
     grid = np.linspace(-np.pi, np.pi, SCAN)
     best, count = None, 0
@@ -195,7 +195,6 @@ def singular(robot, n, rng):
     random joint vectors have no zero along the chosen joint), and {name: why} for the
     measures no set could be made for. Each set's joint vectors are exactly singular on
     robot.nominal (on a near arm the real arm's singularity lies next to it)."""
-    from ..presets import sample_q
     measures = robot.singular_measures(np.zeros(robot.dof))
     if not measures:
         return [], {"singular": f"the {robot.family.name!r} family defines no singular "
@@ -281,7 +280,6 @@ def beyond_reach(robot, n, rng, gap, reach=None):
     solution with that orientation has its wrist point within r_max of s, and the tool moves
     with the wrist point, so none comes closer to the position than gap. Returns the PoseSet,
     or (None, why) when it cannot be made."""
-    from ..presets import sample_q
     d, s, why = wrist_point(robot)
     if why:
         return None, why
