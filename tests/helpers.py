@@ -19,7 +19,7 @@ def reference_kin(robot):
     return ref.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T)
 
 
-ALL_ROBOTS = geoik.robots()
+ALL_ROBOTS = geoik.robots(kind="dh")  # the UR presets (UR-specific tests); tests/test_presets.py covers the rest
 
 
 def perturbed_kin(kin, rng, angle_deg=0.2, length=2e-3):
