@@ -187,8 +187,9 @@ def test_evaluate_all_gives_a_row_per_preset():
 
 
 def _installed(module):
-    if importlib.util.find_spec(module) is None:
-        pytest.skip(f"{module} is not installed (pip install geoik[compare])")
+    # The test extras install every peer (geoik[compare]); a missing one is a failure.
+    assert importlib.util.find_spec(module) is not None, \
+        f"{module} is not installed (pip install geoik[compare])"
 
 
 PEERS = [(cls, name) for cls in peers.ALL for name in UR + URDF]

@@ -222,12 +222,14 @@ def perturbed_dh(name, rng, alpha_deg=0.2, length=2e-3, theta_deg=0.1):
 
 def sample_q(name_or_robot, n, rng):
     """n joint vectors (n, dof) drawn uniformly within a preset's (or a Robot's) joint limits:
-    a joint whose range spans 2pi or more (continuous ones included) is drawn from [-pi, pi],
-    which holds every angle it can take modulo 2pi; the others from their [lower, upper]."""
+    a joint whose range spans 2pi or more is drawn from one turn within it, [lower, lower +
+    2pi] ([-pi, pi] for a continuous joint), which holds every angle it can take modulo 2pi;
+    the others from their [lower, upper]."""
     limits = (preset_info(name_or_robot).limits if isinstance(name_or_robot, str)
               else np.asarray(name_or_robot.limits, dtype=float))
     full = limits[:, 1] - limits[:, 0] >= 2 * np.pi
-    lo, hi = np.where(full, -np.pi, limits[:, 0]), np.where(full, np.pi, limits[:, 1])
+    start = np.where(np.isfinite(limits[:, 0]), limits[:, 0], -np.pi)
+    lo, hi = np.where(full, start, limits[:, 0]), np.where(full, start + 2 * np.pi, limits[:, 1])
     return rng.uniform(lo, hi, (n, len(limits)))
 
 
