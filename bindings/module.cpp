@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <geoik/geoik.hpp>
+#include <geoik/sp5.hpp>
+#include <geoik/sp6.hpp>
 
 namespace py = pybind11;
 using namespace geoik;
@@ -363,6 +365,39 @@ PYBIND11_MODULE(_core, m) {
     const auto s = sp4(vec3(h, "h"), vec3(p, "p"), vec3(k, "k"), d);
     return py::make_tuple(roots(s), s.is_ls[0]);
   }, py::arg("h"), py::arg("p"), py::arg("k"), py::arg("d"));
+
+  // SP5 and SP6: one array per angle and one is_ls per solution; no solution at all means
+  // ill-posed (the Python layer raises).
+  m.def("sp5", [](const Array& p0, const Array& p1, const Array& p2, const Array& p3,
+                  const Array& k1, const Array& k2, const Array& k3) {
+    const auto s = sp5(vec3(p0, "p0"), vec3(p1, "p1"), vec3(p2, "p2"), vec3(p3, "p3"),
+                       vec3(k1, "k1"), vec3(k2, "k2"), vec3(k3, "k3"));
+    Array theta1(s.size()), theta2(s.size()), theta3(s.size());
+    py::array_t<bool> is_ls(s.size());
+    for (int i = 0; i < s.size(); ++i) {
+      theta1.mutable_data()[i] = s[i][0];
+      theta2.mutable_data()[i] = s[i][1];
+      theta3.mutable_data()[i] = s[i][2];
+      is_ls.mutable_data()[i] = s.is_ls[i];
+    }
+    return py::make_tuple(theta1, theta2, theta3, is_ls);
+  }, py::arg("p0"), py::arg("p1"), py::arg("p2"), py::arg("p3"), py::arg("k1"), py::arg("k2"),
+     py::arg("k3"));
+
+  m.def("sp6", [](const Array& H, const Array& K, const Array& P, double d1, double d2) {
+    for (auto [a, name] : {std::pair{&H, "H"}, {&K, "K"}, {&P, "P"}}) require_shape(*a, {3, 4}, name);
+    const auto s = sp6<double>(Eigen::Map<const RowMat<3, 4>>(H.data()),
+                               Eigen::Map<const RowMat<3, 4>>(K.data()),
+                               Eigen::Map<const RowMat<3, 4>>(P.data()), d1, d2);
+    Array theta1(s.size()), theta2(s.size());
+    py::array_t<bool> is_ls(s.size());
+    for (int i = 0; i < s.size(); ++i) {
+      theta1.mutable_data()[i] = s[i][0];
+      theta2.mutable_data()[i] = s[i][1];
+      is_ls.mutable_data()[i] = s.is_ls[i];
+    }
+    return py::make_tuple(theta1, theta2, is_ls);
+  }, py::arg("H"), py::arg("K"), py::arg("P"), py::arg("d1"), py::arg("d2"));
 
   m.def("first_non_rotation", &first_non_rotation, py::arg("R"), py::arg("tol"));
   m.def("rotation_errors", &rotation_errors, py::arg("R"));
