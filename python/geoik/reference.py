@@ -269,3 +269,272 @@ def ur_kin(d1, a2, a3, d4, d5, d6):
     P = np.column_stack([d1 * ez, 0 * ez, a2 * ex, a3 * ex, -d4 * ey - d5 * ez, 0 * ez, -d6 * ey])
     R_6T = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # R(ex, pi/2)
     return Kinematics(H, P, R_6T)
+
+
+# Subproblems 5 and 6 -------------------------------------------------------------------------
+# cpp/include/geoik/sp5.hpp and sp6.hpp document the problems, fallbacks and orders. Here the
+# quartic is written in z = exp(i theta) and solved by numpy.roots (C++: tan(theta / 2) and
+# its own root isolation); the least-squares search uses a finer grid (36 x 36, C++ 24 x 24).
+
+def _circle_row(h, p, k):
+    """h^T R(k, theta) p = a . (cos theta, sin theta) + a0: returns (a, a0)."""
+    kxp = cross(k, p)
+    return np.array([-(h @ cross(k, kxp)), h @ kxp]), (h @ k) * (k @ p)
+
+
+def _xy(theta):
+    return np.array([np.cos(theta), np.sin(theta)])
+
+
+def _perp(x):
+    return np.array([-x[1], x[0]])
+
+
+def _gauss_newton(theta, residual, steps=4):
+    """Polishes theta on residual(theta) -> (r, J); keeps a step only if it lowers ||r||."""
+    r, J = residual(theta)
+    for _ in range(steps):
+        JtJ = J.T @ J
+        JtJ += EPS * np.trace(JtJ) * np.eye(len(theta))
+        try:
+            trial = theta - np.linalg.solve(JtJ, J.T @ r)
+        except np.linalg.LinAlgError:
+            break
+        r_t, J_t = residual(trial)
+        if not r_t @ r_t < r @ r:
+            break
+        theta, r, J = trial, r_t, J_t
+    return theta, np.linalg.norm(r)
+
+
+def _minimise(theta, f):
+    """A local minimum of f(theta) -> (value, gradient, Hessian): damped Newton."""
+    v, g, H = f(theta)
+    mu = 0.0
+    for _ in range(200):
+        scale = np.abs(np.diag(H)).max() + np.linalg.norm(g) + 1e-300
+        moved = False
+        for _ in range(60):
+            M = H + mu * np.eye(len(theta))
+            if np.all(np.linalg.eigvalsh(M) > 0):
+                step = -np.linalg.solve(M, g)
+                if not np.linalg.norm(step) > EPS:
+                    return theta, v
+                v_t, g_t, H_t = f(theta + step)
+                if v_t < v or (v_t <= v + 8 * EPS * abs(v) and
+                               np.linalg.norm(g_t) < np.linalg.norm(g)):
+                    theta, v, g, H = theta + step, v_t, g_t, H_t
+                    mu = 0.0 if mu * 0.25 < EPS * scale else mu * 0.25
+                    moved = True
+                    break
+            mu = max(4 * mu, 1e-6 * scale)
+        if not moved:
+            break
+    return theta, v
+
+
+def _grid_seeds(F, count=6):
+    """The lowest `count` local minima of the table F[i, j] (angles 2 pi (i, j) / G, wrapping)."""
+    G = F.shape[0]
+    is_min = np.ones_like(F, dtype=bool)
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            if di or dj:
+                is_min &= F <= np.roll(np.roll(F, di, axis=0), dj, axis=1)
+    i, j = np.nonzero(is_min)
+    order = np.argsort(F[i, j], kind="stable")[:count]
+    return [2 * np.pi * np.array([i[o], j[o]]) / G for o in order]
+
+
+def _sp6_candidates(A, B, b):
+    """(theta1, theta2) candidates of A x1 + B x2 = b on the unit circles, or None if
+    ill-posed. Rows are assumed scaled alike (unit norm of [A B])."""
+    nA, nB = np.linalg.norm(A), np.linalg.norm(B)
+    n_all = np.hypot(nA, nB)
+    M = np.hstack([A, B])
+    minors2 = sum((M[0, i] * M[1, j] - M[0, j] * M[1, i]) ** 2
+                  for i in range(4) for j in range(i + 1, 4))
+    if nA <= TOL * n_all or nB <= TOL * n_all or np.sqrt(minors2) <= TOL * n_all ** 2:
+        return None
+    cA = abs(np.linalg.det(A)) / nA ** 2
+    cB = abs(np.linalg.det(B)) / nB ** 2
+    if max(cA, cB) <= np.sqrt(EPS):  # both singular: two Subproblems 4
+        def left_null(X):
+            c = X[:, 0] if X[:, 0] @ X[:, 0] >= X[:, 1] @ X[:, 1] else X[:, 1]
+            return np.array([-c[1], c[0]])
+        na, nb = left_null(A), left_null(B)
+        e2, e1 = B.T @ na, A.T @ nb
+        th2, ls2 = _sp4_roots(e2[1], e2[0], na @ b,
+                              np.sqrt(EPS) * np.linalg.norm(e2) + TOL * abs(na @ b))
+        th1, ls1 = _sp4_roots(e1[1], e1[0], nb @ b,
+                              np.sqrt(EPS) * np.linalg.norm(e1) + TOL * abs(nb @ b))
+        if ls1 or ls2:
+            return []
+        return [np.array([t1, t2]) for t1 in th1 for t2 in th2]
+    swap = cB > cA
+    if swap:
+        A, B = B, A
+    # x1 = adj(A) (b - B x2) / det(A) is a unit vector: ||v - W x2||^2 = det^2. On the circle
+    # W x2 = alpha z + conj(alpha) / z, z = exp(i theta2); times z^2, a quartic in z.
+    det = np.linalg.det(A)
+    adj = np.array([[A[1, 1], -A[0, 1]], [-A[1, 0], A[0, 0]]])
+    v, W = adj @ b, adj @ B
+    alpha = 0.5 * (W[:, 0] - 1j * W[:, 1])
+    beta = np.conj(alpha)
+    coeffs = [alpha @ alpha, -2 * (v @ alpha), v @ v + 2 * (alpha @ beta) - det ** 2,
+              -2 * (v @ beta), beta @ beta]
+    g_scale = v @ v + np.sum(W * W) + det ** 2
+    if max(abs(c) for c in coeffs) <= TOL * g_scale:
+        return None  # g vanishes for every theta2
+    out = []
+    for z in np.roots(coeffs):
+        if abs(abs(z) - 1) > 1e-6:  # off the circle (a tangency rounds to about 1e-8)
+            continue
+        t2 = np.angle(z)
+        x1 = np.sign(det or 1.0) * (v - W @ _xy(t2))
+        t1 = np.arctan2(x1[1], x1[0])
+        out.append(np.array([t2, t1]) if swap else np.array([t1, t2]))
+    return out
+
+
+def _sorted_solutions(sols):
+    sols = sorted(sols, key=lambda s: tuple(s))
+    return [np.array(c) for c in zip(*sols)]
+
+
+def _sp6_system(A, B, b, scale):
+    """Subproblem 6 on A x1 + B x2 = b; scale[i]: equation i's exactness scale."""
+    An, Bn, bn = A.copy(), B.copy(), b.copy()
+    for i in range(2):
+        n = np.sqrt(A[i] @ A[i] + B[i] @ B[i])
+        if n <= TOL * scale[i]:
+            raise ValueError("sp6 is ill-posed: an equation has no angle in it")
+        An[i], Bn[i], bn[i] = A[i] / n, B[i] / n, b[i] / n
+    cand = _sp6_candidates(An, Bn, bn)
+    if cand is None:
+        raise ValueError("sp6 is ill-posed")
+
+    def residual(th):
+        x1, x2 = _xy(th[0]), _xy(th[1])
+        return A @ x1 + B @ x2 - b, np.column_stack([A @ _perp(x1), B @ _perp(x2)])
+
+    sols = []
+    for th in cand:
+        th, _ = _gauss_newton(th, residual)
+        r = residual(th)[0]
+        if abs(r[0]) <= TOL * scale[0] and abs(r[1]) <= TOL * scale[1]:
+            sols.append(wrap_to_pi(th))
+    if sols:
+        t1, t2 = _sorted_solutions(sols)
+        return t1, t2, np.zeros(len(t1), dtype=bool)
+
+    def objective(th):  # F = ||e||^2 with its gradient and Hessian (x'' = -x)
+        x1, x2 = _xy(th[0]), _xy(th[1])
+        e = A @ x1 + B @ x2 - b
+        j1, j2 = A @ _perp(x1), B @ _perp(x2)
+        H = 2 * np.array([[j1 @ j1 - (A @ x1) @ e, j1 @ j2], [j1 @ j2, j2 @ j2 - (B @ x2) @ e]])
+        return e @ e, 2 * np.array([j1 @ e, j2 @ e]), H
+
+    g = 2 * np.pi * np.arange(36) / 36
+    X = np.stack([np.cos(g), np.sin(g)])
+    E = (A @ X).T[:, None, :] + (B @ X).T[None, :, :] - b
+    best = min((_minimise(s, objective) for s in _grid_seeds(np.sum(E * E, axis=2))),
+               key=lambda r: r[1])[0]
+    th = wrap_to_pi(best)
+    return np.array([th[0]]), np.array([th[1]]), np.ones(1, dtype=bool)
+
+
+def sp6(H, K, P, d1, d2):
+    """Subproblem 6: (theta1, theta2) with h1^T R(k1, theta1) p1 + h2^T R(k2, theta2) p2 = d1
+    and h3^T R(k3, theta1) p3 + h4^T R(k4, theta2) p4 = d2 (columns of H, K, P).
+
+    With x_i = (cos theta_i, sin theta_i) the pair is A x1 + B x2 = b; eliminating x1 and
+    asking ||x1|| = 1 leaves a quartic. Returns (theta1, theta2, is_ls), arrays of the exact
+    solutions sorted by theta1, or one least-squares pair minimising the sum of the squared
+    residuals. ValueError if ill-posed.
+    """
+    H, K, P = (np.asarray(x, dtype=float) for x in (H, K, P))
+    rows = [_circle_row(H[:, i], P[:, i], K[:, i]) for i in range(4)]
+    A = np.array([rows[0][0], rows[2][0]])
+    B = np.array([rows[1][0], rows[3][0]])
+    b = np.array([float(d1) - rows[0][1] - rows[1][1], float(d2) - rows[2][1] - rows[3][1]])
+    n = [np.linalg.norm(H[:, i]) * np.linalg.norm(P[:, i]) for i in range(4)]
+    return _sp6_system(A, B, b, [n[0] + n[1], n[2] + n[3]])
+
+
+def _sp5_gap(th, p0, p1, p2, p3, k1, k2, k3):
+    """u = p0 + R1 p1 - R2 (p2 + R3 p3), its Jacobian and the nonzero second derivatives."""
+    R2 = rot(k2, th[1])
+    w1, w3 = rot(k1, th[0]) @ p1, rot(k3, th[2]) @ p3
+    z = R2 @ (p2 + w3)
+    k3w3 = cross(k3, w3)
+    J = np.column_stack([cross(k1, w1), -cross(k2, z), -(R2 @ k3w3)])
+    second = {(0, 0): cross(k1, J[:, 0]), (1, 1): cross(k2, J[:, 1]),
+              (2, 2): -(R2 @ cross(k3, k3w3)), (1, 2): cross(k2, J[:, 2])}
+    return p0 + w1 - z, J, second
+
+
+def sp5(p0, p1, p2, p3, k1, k2, k3):
+    """Subproblem 5: (theta1, theta2, theta3) with
+    p0 + R(k1, theta1) p1 = R(k2, theta2) (p2 + R(k3, theta3) p3).
+
+    x = p0 + R1 p1 and y = p2 + R3 p3 must lie on one circle about k2: k2.x = k2.y and
+    |x|^2 = |y|^2, a Subproblem 6 in (theta1, theta3); theta2 by Subproblem 1. Returns
+    (theta1, theta2, theta3, is_ls), the exact solutions sorted by theta1, or one triple
+    minimising the gap ||u||. ValueError if ill-posed.
+    """
+    p0, p1, p2, p3, k1, k2, k3 = (np.asarray(x, dtype=float) for x in (p0, p1, p2, p3, k1, k2, k3))
+    ax1, ax1_0 = _circle_row(k2, p1, k1)
+    ax3, ax3_0 = _circle_row(k2, p3, k3)
+    sp1_, sp1_0 = _circle_row(p0, p1, k1)
+    sp3_, sp3_0 = _circle_row(p2, p3, k3)
+    A = np.array([ax1, sp1_])
+    B = -np.array([ax3, sp3_])
+    b = np.array([k2 @ (p2 - p0) - ax1_0 + ax3_0,
+                  0.5 * (p2 @ p2 + p3 @ p3 - p0 @ p0 - p1 @ p1) - sp1_0 + sp3_0])
+    n0, n1, n2, n3 = (np.linalg.norm(x) for x in (p0, p1, p2, p3))
+    row_scale = [n1 + n3, n0 * n1 + n2 * n3]
+    for i in range(2):
+        n = np.sqrt(A[i] @ A[i] + B[i] @ B[i])
+        if n <= TOL * row_scale[i]:
+            raise ValueError("sp5 is ill-posed: an equation has no angle in it")
+        A[i], B[i], b[i] = A[i] / n, B[i] / n, b[i] / n
+    cand = _sp6_candidates(A, B, b)
+    if cand is None:
+        raise ValueError("sp5 is ill-posed")
+    args = (p0, p1, p2, p3, k1, k2, k3)
+
+    def theta2_for(t1, t3):
+        return _sp1_angle(p2 + rot(k3, t3) @ p3, p0 + rot(k1, t1) @ p1, k2)
+
+    def residual(th):
+        u, J, _ = _sp5_gap(th, *args)
+        return u, J
+
+    scale = n0 + n1 + n2 + n3
+    sols = []
+    for t1, t3 in cand:
+        th, r = _gauss_newton(np.array([t1, theta2_for(t1, t3), t3]), residual)
+        if r <= TOL * scale:
+            sols.append(wrap_to_pi(th))
+    if sols:
+        t1, t2, t3 = _sorted_solutions(sols)
+        return t1, t2, t3, np.zeros(len(t1), dtype=bool)
+
+    def objective(th):
+        u, J, second = _sp5_gap(th, *args)
+        H = 2 * J.T @ J
+        for (i, j), d2u in second.items():
+            H[i, j] += 2 * u @ d2u
+            if i != j:
+                H[j, i] += 2 * u @ d2u
+        return u @ u, 2 * J.T @ u, H
+
+    g = 2 * np.pi * np.arange(36) / 36
+    X = np.array([p0 + rot(k1, t) @ p1 for t in g])
+    Y = np.array([p2 + rot(k3, t) @ p3 for t in g])
+    parts = lambda V: np.column_stack([V @ k2, np.linalg.norm(np.cross(k2, V), axis=1)])
+    D = np.sum((parts(X)[:, None, :] - parts(Y)[None, :, :]) ** 2, axis=2)
+    seeds = [np.array([s[0], theta2_for(s[0], s[1]), s[1]]) for s in _grid_seeds(D)]
+    th = wrap_to_pi(min((_minimise(s, objective) for s in seeds), key=lambda r: r[1])[0])
+    return np.array([th[0]]), np.array([th[1]]), np.array([th[2]]), np.ones(1, dtype=bool)
