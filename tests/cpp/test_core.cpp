@@ -1,5 +1,8 @@
 // C++ tests of the geoik core, in float and double: exits non-zero on the first failure.
 #include <geoik/geoik.hpp>
+#include <geoik/quartic.hpp>
+#include <geoik/sp5.hpp>
+#include <geoik/sp6.hpp>
 
 #include <algorithm>
 #include <array>
@@ -28,6 +31,16 @@ template SolutionSet<float, 2> sp3(const Vec3f&, const Vec3f&, const Vec3f&, flo
 template SolutionSet<double, 2> sp3(const Vec3d&, const Vec3d&, const Vec3d&, double);
 template SolutionSet<float, 2> sp4(const Vec3f&, const Vec3f&, const Vec3f&, float);
 template SolutionSet<double, 2> sp4(const Vec3d&, const Vec3d&, const Vec3d&, double);
+template SolutionSet<Vec3f, 4> sp5(const Vec3f&, const Vec3f&, const Vec3f&, const Vec3f&,
+                                   const Vec3f&, const Vec3f&, const Vec3f&);
+template SolutionSet<Vec3d, 4> sp5(const Vec3d&, const Vec3d&, const Vec3d&, const Vec3d&,
+                                   const Vec3d&, const Vec3d&, const Vec3d&);
+template SolutionSet<Vec2<float>, 4> sp6(const Mat34<float>&, const Mat34<float>&,
+                                         const Mat34<float>&, float, float);
+template SolutionSet<Vec2<double>, 4> sp6(const Mat34<double>&, const Mat34<double>&,
+                                          const Mat34<double>&, double, double);
+template SolutionSet<float, 4> quartic_real_roots(float, float, float, float, float, float);
+template SolutionSet<double, 4> quartic_real_roots(double, double, double, double, double, double);
 template Pose<float> fwdkin(const Kinematics<float>&, const Vec6f&);
 template Pose<double> fwdkin(const Kinematics<double>&, const Vec6d&);
 template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, const Vec3f&);
@@ -96,6 +109,15 @@ template <typename T> void test_no_malloc() {
   sink = sink + sp2(a, b, k, Vec3<T>(Vec3<T>::UnitX()))[0][0];
   sink = sink + sp3(a, b, k, T(0.3))[0];
   sink = sink + sp4(a, b, k, T(0.1))[0];
+  const Vec3<T> kx(Vec3<T>::UnitX()), ky(Vec3<T>::UnitY());
+  sink = sink + sp5(a, b, X.R.col(1).eval(), X.R.col(2).eval(), k, kx, ky)[0][0];
+  sink = sink + sp5(a, b, Vec3<T>(T(9) * a), b, k, kx, ky)[0][0];  // least squares
+  Mat34<T> H, K, P;
+  H << X.R, X.p;
+  K << X.R.transpose(), k;
+  P << X.p, X.R;
+  sink = sink + sp6(H, K, P, T(0.1), T(0.2))[0][0];
+  sink = sink + sp6(H, K, P, T(9), T(-9))[0][0];  // least squares
   sink = sink + ur_ik(kin, X.R, X.p)[0][0];
   sink = sink + fwdkin(kin, q).p[0];
   sink = sink + refine(kin, X.R, X.p, q, T(1e-5), T(1e-5)).q[0];
@@ -560,6 +582,98 @@ void test_half_turn_error() {
   }
 }
 
+// The quartic's real roots against roots known in long double: the error of each, in units
+// of eps times its condition number sum |a_i| |r|^i / |p'(r)|, stays a small constant.
+template <typename T> void test_quartic(double max_units) {
+  std::mt19937 rng(41);
+  std::normal_distribution<double> N(0, 1);
+  double worst = 0;
+  int wrong_count = 0;
+  for (int c = 0; c < 20000; ++c) {
+    std::array<long double, 4> r;
+    for (auto& x : r) x = N(rng);
+    std::sort(r.begin(), r.end());
+    const long double s = N(rng);
+    // s (x - r0)(x - r1)(x - r2)(x - r3), coefficients rounded to T
+    std::array<long double, 5> a = {s, 0, 0, 0, 0};  // descending, built up root by root
+    for (int k = 0; k < 4; ++k)
+      for (int i = k + 1; i >= 1; --i) a[i] -= r[k] * a[i - 1];
+    const auto roots = quartic_real_roots<T>(T(a[0]), T(a[1]), T(a[2]), T(a[3]), T(a[4]));
+    if (roots.size() != 4) {
+      ++wrong_count;
+      continue;
+    }
+    for (int i = 0; i < 4; ++i) {
+      long double dp = s, scale = 0, ar = std::fabs(r[i]);
+      for (int j = 0; j < 4; ++j)
+        if (j != i) dp *= r[i] - r[j];
+      for (int k = 0; k < 5; ++k) scale = scale * ar + std::fabs(T(a[k]));
+      const double cond = double(scale / std::fabs(dp));
+      worst = std::max(worst, double(std::fabs(roots[i] - r[i])) /
+                                  (cond * double(std::numeric_limits<T>::epsilon())));
+    }
+  }
+  // Four simple real roots rounded into T may turn into a close complex pair: rare.
+  CHECK(wrong_count <= 20, "quartic: %d of 20000 lost real roots", wrong_count);
+  CHECK(worst <= max_units, "quartic: error %g eps times the condition number", worst);
+}
+
+// SP5 and SP6 on exact problems built from known angles: every solution exact (no is_ls;
+// in float, where building the problem already rounds at the tolerance's scale, at most
+// max_flagged), its residual within res_tol of the problem's lengths, the known angles
+// among them.
+template <typename T> void test_sp56(double res_tol, double angle_tol, int max_flagged, int n) {
+  std::mt19937 rng(43);
+  std::normal_distribution<double> N(0, 1);
+  std::uniform_real_distribution<double> U(-3.141592653589793, 3.141592653589793);
+  auto vec = [&] { return Vec3<T>(T(N(rng)), T(N(rng)), T(N(rng))); };
+  int flagged = 0, far = 0;
+  double worst5 = 0, worst6 = 0;
+  for (int c = 0; c < n; ++c) {
+    const Vec3<T> p0 = vec(), p1 = vec(), p3 = vec();
+    const Vec3<T> k1 = vec().normalized(), k2 = vec().normalized(), k3 = vec().normalized();
+    const Vec3<T> t(T(U(rng)), T(U(rng)), T(U(rng)));
+    const Vec3<T> p2 = rot(k2, -t[1]) * (p0 + rot(k1, t[0]) * p1) - rot(k3, t[2]) * p3;
+    const auto s5 = sp5(p0, p1, p2, p3, k1, k2, k3);
+    const double scale5 = double(p0.norm() + p1.norm() + p2.norm() + p3.norm());
+    double miss = 1e9;
+    for (int i = 0; i < s5.size(); ++i) {
+      flagged += s5.is_ls[i];
+      const Vec3<T> u = p0 + rot(k1, s5[i][0]) * p1 - rot(k2, s5[i][1]) * (p2 + rot(k3, s5[i][2]) * p3);
+      worst5 = std::max(worst5, double(u.norm()) / scale5);
+      double e = 0;
+      for (int j = 0; j < 3; ++j) e = std::max(e, double(std::abs(wrap_to_pi(s5[i][j] - t[j]))));
+      miss = std::min(miss, e);
+    }
+    far += s5.size() == 0 || miss > angle_tol;
+
+    Mat34<T> H, K, P;
+    for (int i = 0; i < 4; ++i) H.col(i) = vec(), K.col(i) = vec().normalized(), P.col(i) = vec();
+    auto term = [&](int i, T theta) {
+      return H.col(i).dot(rot(Vec3<T>(K.col(i)), theta) * P.col(i));
+    };
+    const T d1 = term(0, t[0]) + term(1, t[1]), d2 = term(2, t[0]) + term(3, t[1]);
+    const auto s6 = sp6(H, K, P, d1, d2);
+    double scale6 = 0;
+    for (int i = 0; i < 4; ++i) scale6 += double(H.col(i).norm() * P.col(i).norm());
+    miss = 1e9;
+    for (int i = 0; i < s6.size(); ++i) {
+      flagged += s6.is_ls[i];
+      const double r1 = double(term(0, s6[i][0]) + term(1, s6[i][1]) - d1);
+      const double r2 = double(term(2, s6[i][0]) + term(3, s6[i][1]) - d2);
+      worst6 = std::max(worst6, std::hypot(r1, r2) / scale6);
+      miss = std::min(miss, std::max(double(std::abs(wrap_to_pi(s6[i][0] - t[0]))),
+                                     double(std::abs(wrap_to_pi(s6[i][1] - t[1])))));
+    }
+    far += s6.size() == 0 || miss > angle_tol;
+  }
+  CHECK(flagged <= max_flagged, "sp5/sp6 exact problems: %d solutions flagged least-squares",
+        flagged);
+  CHECK(worst5 <= res_tol && worst6 <= res_tol, "sp5/sp6 residual %g / %g of the lengths",
+        worst5, worst6);
+  CHECK(far <= n / 500, "sp5/sp6: known angles missed in %d of %d problems", far, 2 * n);
+}
+
 int main() {
   test_closest();
   test_half_turn_error();
@@ -588,6 +702,10 @@ int main() {
   test_sincos<float>(2.0);
   test_presets_match_dh<double>(1e-14);
   test_presets_match_dh<float>(1e-5);
+  test_quartic<double>(4.0);
+  test_quartic<float>(4.0);
+  test_sp56<double>(1e-14, 1e-6, 0, 20000);
+  test_sp56<float>(1e-5, 2e-2, 8, 20000);
   std::printf("%d passed, %d failed\n", passes, failures);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
