@@ -134,8 +134,8 @@ SolutionSet<T, N> real_roots(const std::array<T, N + 1>& a, T double_tol) {
 /// Real roots of a4 x^4 + a3 x^3 + a2 x^2 + a1 x + a0, ascending, each repeated by its
 /// multiplicity. Every simple root is found by a bracketed Newton iteration on these
 /// coefficients themselves (no companion matrix, no resolvent cubic), so its error is that
-/// of evaluating the polynomial: within a few ulp of the root for a well-separated root
-/// (tests/test_sp56.py and tests/cpp measure it). A double root is resolved to about
+/// of evaluating the polynomial: a few eps times the root's condition number (tests/cpp:
+/// at most 4; 1.8 measured over 1e5 random quartics). A double root is resolved to about
 /// sqrt(eps); double_tol (relative, see detail::real_roots) says when a local extremum that
 /// just misses zero still counts as one. A leading zero lowers the degree.
 template <typename T>
