@@ -385,7 +385,8 @@ PYBIND11_MODULE(_core, m) {
      py::arg("k3"));
 
   m.def("sp6", [](const Array& H, const Array& K, const Array& P, double d1, double d2) {
-    for (auto [a, name] : {std::pair{&H, "H"}, {&K, "K"}, {&P, "P"}}) require_shape(*a, {3, 4}, name);
+    for (auto [a, name] : {std::pair{&H, "H"}, {&K, "K"}, {&P, "P"}})
+      require_shape(*a, {3, 4}, name);
     const auto s = sp6<double>(Eigen::Map<const RowMat<3, 4>>(H.data()),
                                Eigen::Map<const RowMat<3, 4>>(K.data()),
                                Eigen::Map<const RowMat<3, 4>>(P.data()), d1, d2);

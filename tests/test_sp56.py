@@ -96,7 +96,8 @@ def test_sp5_matches_reference():
         assert np.array_equal(ls, ls_ref), msg
         kinds.add((len(ls), bool(ls[0])))
         if ls[0]:
-            here, there = sp5_gap(args, *(t[0] for t in theta)), sp5_gap(args, *(t[0] for t in theta_ref))
+            here = sp5_gap(args, *(t[0] for t in theta))
+            there = sp5_gap(args, *(t[0] for t in theta_ref))
             assert abs(here - there) <= 1e-9 * (1 + there), msg
         else:
             assert_same_sets(theta, theta_ref, msg)
@@ -216,7 +217,7 @@ def test_sp5_least_squares_is_optimal():
     assert n_ls > 40
 
 
-# Counts from an independent elimination -----------------------------------------------------------
+# Counts from an independent elimination -------------------------------------------------------
 
 def unit_circle_roots(A, B, b):
     """Roots of ||adj(A)(b - B x2)||^2 = det(A)^2 on the unit circle z = exp(i theta2), by
@@ -256,7 +257,7 @@ def test_sp6_counts_from_both_eliminations():
     assert {0, 2, 4} <= set(counts) and len(counts) > 300
 
 
-# Ill-posed and bad input ----------------------------------------------------------------------------
+# Ill-posed and bad input ------------------------------------------------------------------------
 
 def test_ill_posed_raise():
     rng = np.random.default_rng(606)

@@ -639,7 +639,8 @@ template <typename T> void test_sp56(double res_tol, double angle_tol, int max_f
     double miss = 1e9;
     for (int i = 0; i < s5.size(); ++i) {
       flagged += s5.is_ls[i];
-      const Vec3<T> u = p0 + rot(k1, s5[i][0]) * p1 - rot(k2, s5[i][1]) * (p2 + rot(k3, s5[i][2]) * p3);
+      const Vec3<T> u =
+          p0 + rot(k1, s5[i][0]) * p1 - rot(k2, s5[i][1]) * (p2 + rot(k3, s5[i][2]) * p3);
       worst5 = std::max(worst5, double(u.norm()) / scale5);
       double e = 0;
       for (int j = 0; j < 3; ++j) e = std::max(e, double(std::abs(wrap_to_pi(s5[i][j] - t[j]))));
