@@ -45,6 +45,25 @@ template <typename T> const Problems<T>& problems() {
   return p;
 }
 
+/// The same joint vectors on a spherical-wrist arm (the KUKA KR 6 R900, the family's
+/// example), for the industrial family beside the UR one in one run.
+template <typename T> const Problems<T>& spherical_problems() {
+  static const Problems<T> p = [] {
+    Problems<T> s;
+    s.kin = SphericalTwoParallelFamily::example<T>();
+    const Problems<T>& ur = problems<T>();
+    for (int i = 0; i < kRing; ++i) {
+      Vec6<T> q;
+      q << ur.a[i], ur.b[i];
+      s.pose[i] = fwdkin(s.kin, q);
+      Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(s.R_rows.data() + 9 * i) = s.pose[i].R;
+      Eigen::Map<Vec3<T>>(s.p_rows.data() + 3 * i) = s.pose[i].p;
+    }
+    return s;
+  }();
+  return p;
+}
+
 /// One item per iteration: solve(i) on problem i of the ring, its result kept alive.
 template <typename Solve> void ring(benchmark::State& state, Solve solve) {
   int i = 0;
@@ -142,6 +161,20 @@ template <typename T> void BM_fk_plain(benchmark::State& state) {
   });
 }
 
+// The spherical-wrist family: all 8 solutions of one pose, and of every pose of a stack.
+template <typename T> void BM_spherical_ik(benchmark::State& state) {
+  const auto& P = spherical_problems<T>();
+  const auto solver = SphericalTwoParallelFamily::solver(P.kin);
+  ring(state, [&](int i) { return solver.solve(P.pose[i].R, P.pose[i].p); });
+}
+template <typename T> void BM_spherical_ik_stack(benchmark::State& state) {
+  const auto& P = spherical_problems<T>();
+  const auto solver = SphericalTwoParallelFamily::solver(P.kin);
+  stack<T>(state, 48 * kRing, [&](T* Q, bool* is_ls) {
+    solver.solve(kRing, P.R_rows.data(), P.p_rows.data(), Q, is_ls);
+  });
+}
+
 // The SIMD stack solver, all 8 solutions of every pose of the ring.
 template <typename T> void BM_ur_ik_stack(benchmark::State& state) {
   const auto& P = problems<T>();
@@ -217,5 +250,9 @@ BENCHMARK(BM_ur_ik_branch<float>);
 BENCHMARK(BM_ur_ik_branch_stack<double>);
 BENCHMARK(BM_ur_ik_branch_stack<float>);
 BENCHMARK(BM_ur_ik_calibrated);
+BENCHMARK(BM_spherical_ik<double>);
+BENCHMARK(BM_spherical_ik<float>);
+BENCHMARK(BM_spherical_ik_stack<double>);
+BENCHMARK(BM_spherical_ik_stack<float>);
 
 BENCHMARK_MAIN();
