@@ -260,6 +260,52 @@ def ur_ik(kin, R_0T, p_0T):
     return Q, is_ls
 
 
+def spherical_two_parallel_ik(kin, R_0T, p_0T):
+    """All 8 IK solutions of a spherical-wrist arm with axes 2 and 3 parallel, in the family's
+    form (h3 = h2, p_45 = p_56 = 0: joint origins 4, 5, 6 at the wrist centre).
+
+    The wrist centre c = p_0T - R_06 p_6T fixes q1, q2, q3; the wrist then turns frame 3 into
+    R_36. Returns (Q (8, 6), is_ls (8,)); solution 4*b1 + 2*b3 + b5 takes root b1 of q1, b3 of
+    q3 and b5 of the wrist's Subproblem 2, a lone least-squares root filling both branches.
+    The wrist here is Subproblem 2 (R(h4, -q4) v = R(h5, q5) h6), not the compiled solver's
+    cone form of Subproblem 4, so the two agree as sets of solutions, not slot by slot.
+    """
+    H, P = kin.H, kin.P
+    h1, h2, h4, h5, h6 = H[:, 0], H[:, 1], H[:, 3], H[:, 4], H[:, 5]
+    p_12, p_23, p_34 = P[:, 1], P[:, 2], P[:, 3]
+    x6 = _perpendicular(h6)
+
+    R_06 = R_0T @ kin.R_6T.T
+    p_06 = p_0T - P[:, 0] - R_06 @ P[:, 6]  # the wrist centre from joint 1's origin
+
+    # q1 by Subproblem 4: h2^T R_10 p_06 = h2^T (p_12 + p_23 + p_34)
+    q1, q1_ls = _sp4(h2, p_06, -h1, h2 @ (p_12 + p_23 + p_34), FOLD_TOL * np.linalg.norm(p_06))
+
+    Q, is_ls = np.zeros((8, 6)), np.zeros(8, dtype=bool)
+    for b1 in range(2):
+        q_1 = _pick(q1, b1)
+        R_10 = rot(h1, q_1).T
+        d = R_10 @ p_06 - p_12  # the centre from joint origin 2, in frame 1
+        # q3 by Subproblem 3: ||p_23 + R(h2, q3) p_34|| = ||d||
+        q3, q3_ls = _sp4(p_23, -p_34, h2, 0.5 * (p_23 @ p_23 + p_34 @ p_34 - d @ d),
+                         FOLD_TOL * np.linalg.norm(p_23) * np.linalg.norm(p_34))
+        for b3 in range(2):
+            q_3 = _pick(q3, b3)
+            # q2 by Subproblem 1: R(h2, q2) (p_23 + R(h2, q3) p_34) = d
+            q_2 = _sp1_angle(p_23 + rot(h2, q_3) @ p_34, d, h2)
+            R_36 = rot(h2, q_2 + q_3).T @ R_10 @ R_06
+            # q4, q5 by Subproblem 2: R(h4, -q4) v = R(h5, q5) h6, v = R_36 h6
+            minus_q4, q5, wrist_ls = sp2(R_36 @ h6, h6, h4, h5)
+            for b5 in range(2):
+                q_4, q_5 = -_pick(minus_q4, b5), _pick(q5, b5)
+                # q6 by Subproblem 1 on the whole rotation R_56 = (R_34 R_45)^T R_36
+                q_6 = _sp1_angle(x6, (rot(h4, q_4) @ rot(h5, q_5)).T @ R_36 @ x6, h6)
+                i = 4 * b1 + 2 * b3 + b5
+                Q[i] = [q_1, q_2, q_3, wrap_to_pi(q_4), q_5, q_6]
+                is_ls[i] = q1_ls or q3_ls or wrist_ls
+    return Q, is_ls
+
+
 # Presets ----------------------------------------------------------------------------------
 
 def ur_kin(d1, a2, a3, d4, d5, d6):
