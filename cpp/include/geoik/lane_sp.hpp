@@ -52,6 +52,57 @@ EIGEN_STRONG_INLINE Roots<T, P> sp4(Pack<T, P> a_s, Pack<T, P> a_c, Pack<T, P> b
   return roots_xi(a_s, a_c, b, xi, ls);
 }
 
+/// The two root pairs of Subproblem 2 per lane: (t1[i], t2[i]) is solution i, and the lanes
+/// with only a least-squares pair (both entries carry it then).
+template <typename T, typename P> struct Roots2 {
+  CS<T, P> t1[2], t2[2];
+  Pack<T, P> ls;
+};
+
+/// Subproblem 2, R(k1, theta1) p1 = R(k2, theta2) p2 for constant unit axes k1, k2 (not
+/// parallel) and per-lane vectors p1, p2, on the unit-scaled vectors u1 = p1 / |p1|,
+/// u2 = p2 / |p2| as IK-Geo does. Both sides are a point z of the unit sphere on the cone of
+/// u1 about k1 (k1.z = k1.u1) and on that of u2 about k2 (k2.z = k2.u2):
+///   z = alpha k1 + beta k2 + gamma (k1 x k2),  c = k1.k2,
+///   alpha = (k1.u1 - c k2.u2) / (1 - c^2),  beta = (k2.u2 - c k1.u1) / (1 - c^2),
+///   gamma = +-sqrt((1 - |alpha k1 + beta k2|^2) / (1 - c^2)),
+/// root 0 taking +, root 1 -; each angle then by Subproblem 1 onto z. Least-squares where the
+/// cones do not meet (1 - |alpha k1 + beta k2|^2 below -t: gamma = 0, the point between
+/// them), or where |p1| and |p2| differ by more than t of the larger. A zero vector counts as
+/// itself (u = 0), so nothing divides by zero.
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Roots2<T, P> sp2(const Vec3<T>& k1, const V3<T, P>& p1, const Vec3<T>& k2,
+                                     const V3<T, P>& p2, T t) {
+  using Pk = Pack<T, P>;
+  const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+  const Pk r1 = sqrt(squared_norm(p1)), r2 = sqrt(squared_norm(p2));
+  const V3<T, P> u1 = (one / select(less(zero, r1), r1, one)) * p1;
+  const V3<T, P> u2 = (one / select(less(zero, r2), r2, one)) * p2;
+  const T c = k1.dot(k2), inv_s2 = T(1) / (T(1) - c * c);
+  const Pk d1 = dot(k1, u1), d2 = dot(k2, u2);
+  const Pk alpha = (d1 - c * d2) * inv_s2, beta = (d2 - c * d1) * inv_s2;
+  // |alpha k1 + beta k2|^2 = alpha^2 + beta^2 + 2 c alpha beta = alpha d1 + beta d2.
+  const Pk g2 = one - madd(alpha, d1, beta * d2);
+  const Pk ls = less(g2, Pk::all(-t)) | less(Pk::all(t) * max(r1, r2), abs(r1 - r2));
+  const Pk gamma = sqrt(max(g2, zero) * inv_s2);
+  const Vec3<T> k12 = k1.cross(k2);
+  Roots2<T, P> out;
+  out.ls = ls;
+  for (int i = 0; i < 2; ++i) {
+    const Pk g = i == 0 ? gamma : -gamma;
+    const V3<T, P> z = {madd(k1.x(), alpha, madd(k2.x(), beta, g * k12.x())),
+                        madd(k1.y(), alpha, madd(k2.y(), beta, g * k12.y())),
+                        madd(k1.z(), alpha, madd(k2.z(), beta, g * k12.z()))};
+    // Subproblem 1: R(k, theta) u = z by theta = atan2(k.(u x z), u.z - (k.u)(k.z)).
+    const auto sp1 = [&](const Vec3<T>& k, const V3<T, P>& u) {
+      const V3<T, P> kxu = cross(k, u);
+      return unit_pair(-dot(cross(k, kxu), z), dot(kxu, z));
+    };
+    out.t1[i] = sp1(k1, u1), out.t2[i] = sp1(k2, u2);
+  }
+  return out;
+}
+
 /// Subproblem 4 in its spherical form: the angle q with k^T R(h, q) u = k^T v for unit
 /// vectors k, h, u (the arm's constants) and v (the pose's). w = R(h, q) u runs on a cone
 /// about h (half-angle beta) and k is gamma from h, so the angle phi between k and w obeys
