@@ -43,6 +43,9 @@ template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, cons
                                    const Vec6d&, double, double, int, double);
 template class NearFamilySolver<URFamily, float>;
 template class NearFamilySolver<URFamily, double>;
+template class SphericalTwoIntersectingSolver<float>;
+template class SphericalTwoIntersectingSolver<double>;
+template class NearFamilySolver<SphericalTwoIntersectingFamily, double>;
 template Formed<float, 6> URFamily::form(const Kinematics<float>&, double);
 template Formed<double, 6> URFamily::form(const Kinematics<double>&, double);
 template Kinematics<float> URFamily::nearest(const Kinematics<float>&);
@@ -223,6 +226,50 @@ template <typename F, typename T> void test_stack() {
     CHECK(ls[M * 9 + j] && finite,
           "a pose 1e30 away: solution %d must be finite and flagged least-squares", j);
   }
+}
+
+// Round trips on every registered family's example arm, in float and double: exact
+// solutions reproduce the pose, the generating q is among them (in float where every measure
+// is above 0.05: away from the folds and the wrist singularity, where q moves as the square
+// root of float's rounding), and each exact solution lies on its branch's side of every
+// measure (the sides NearFamilySolver reads from regular poses), so each branch bit flips one
+// measure's sign.
+template <typename F, typename T> void test_family_round_trip(double joint_tol, double pose_tol) {
+  const Kinematics<T> kin = F::template example<T>();
+  const auto solver = F::solver(kin);
+  const Kinematics<T> formed = F::form(kin).kin;
+  const NearFamilySolver<F, double> sides(F::template example<double>(),
+                                          F::form(F::template example<double>()).kin);
+  const T size = arm_size(formed);
+  std::mt19937 rng(41);
+  double worst_pose = 0, worst_joint = 0;
+  int wrong_side = 0;
+  for (int c = 0; c < 2000; ++c) {
+    const Vec6<T> q = random_q<T>(rng);
+    const Pose<T> X = fwdkin(kin, q);
+    const auto Q = solver.solve(X.R, X.p);
+    double best = 1e9;
+    for (int i = 0; i < Q.size(); ++i) {
+      if (Q.is_ls[i]) continue;
+      worst_pose = std::max(worst_pose, double(pose_error(fwdkin(kin, Q[i]), X)));
+      double e = 0;
+      for (int j = 0; j < 6; ++j) e = std::max(e, double(std::abs(wrap_to_pi(Q[i][j] - q[j]))));
+      best = std::min(best, e);
+      const auto m = F::measures(formed, lanes::one_lane(Q[i]), size);
+      for (int k = 0; k < F::measure_count; ++k)
+        wrong_side += std::abs(double(m[k].v)) > (sizeof(T) == 8 ? 1e-9 : 1e-3) &&
+                      (m[k].v > 0) != (sides.side(i)[k] > 0);
+    }
+    const auto m = F::measures(formed, lanes::one_lane(q), size);
+    bool conditioned = true;
+    for (int k = 0; k < F::measure_count; ++k) conditioned = conditioned && std::abs(m[k].v) > T(0.05);
+    if (sizeof(T) == sizeof(double) || conditioned) worst_joint = std::max(worst_joint, best);
+  }
+  CHECK(worst_pose <= pose_tol, "%s: an exact solution misses its pose by %g", F::name, worst_pose);
+  CHECK(worst_joint <= joint_tol, "%s: the generating q missed by %g rad", F::name, worst_joint);
+  CHECK(wrong_side == 0, "%s: %d solutions on the other side of their branch", F::name, wrong_side);
+  std::printf("%s<%s> round trips: pose %.2g, generating q %.2g rad\n", F::name,
+              sizeof(T) == 8 ? "double" : "float", worst_pose, worst_joint);
 }
 
 // Levenberg-Marquardt from a start 0.01 rad off every joint converges to the pose.
@@ -574,6 +621,8 @@ int main() {
   for_each_family([](auto family) {
     test_stack<decltype(family), double>();
     test_stack<decltype(family), float>();
+    test_family_round_trip<decltype(family), double>(1e-6, 1e-12);
+    test_family_round_trip<decltype(family), float>(2e-2, 1e-4);
   });
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
