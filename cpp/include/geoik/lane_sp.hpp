@@ -65,11 +65,16 @@ template <typename T, typename P> struct Roots2 {
 /// u1 about k1 (k1.z = k1.u1) and on that of u2 about k2 (k2.z = k2.u2):
 ///   z = alpha k1 + beta k2 + gamma (k1 x k2),  c = k1.k2,
 ///   alpha = (k1.u1 - c k2.u2) / (1 - c^2),  beta = (k2.u2 - c k1.u1) / (1 - c^2),
-///   gamma = +-sqrt((1 - |alpha k1 + beta k2|^2) / (1 - c^2)),
-/// root 0 taking +, root 1 -; each angle then by Subproblem 1 onto z. Least-squares where the
-/// cones do not meet (1 - |alpha k1 + beta k2|^2 below -t: gamma = 0, the point between
-/// them), or where |p1| and |p2| differ by more than t of the larger. A zero vector counts as
-/// itself (u = 0), so nothing divides by zero.
+///   gamma = +-sqrt(1 - |alpha k1 + beta k2|^2) / s,  s^2 = 1 - c^2,
+/// root 0 taking +, root 1 -; each angle then by Subproblem 1 onto z. 1 - |alpha k1 + beta
+/// k2|^2 is taken as (rho1^2 s^2 - (d2 - c d1)^2) / s^2, with d_i = k_i.u_i and rho1 =
+/// |k1 x u1| from a cross product (or the same with 1 and 2 swapped, whichever rho is
+/// smaller): next to the shoulder singularity (u1 nearly on k1) 1 - d1^2 would give rho1 only
+/// to the square root of the rounding, and z would miss u1's narrow circle by 1e-8 (seen on a
+/// tilted IRB 120 with the wrist centre on axis 1: 1.8e-9 m). Least-squares where the cones
+/// do not meet (1 - |alpha k1 + beta k2|^2 below -t: gamma = 0, the point between them), or
+/// where |p1| and |p2| differ by more than t of the larger. A zero vector counts as itself
+/// (u = 0), so nothing divides by zero.
 template <typename T, typename P>
 EIGEN_STRONG_INLINE Roots2<T, P> sp2(const Vec3<T>& k1, const V3<T, P>& p1, const Vec3<T>& k2,
                                      const V3<T, P>& p2, T t) {
@@ -80,11 +85,15 @@ EIGEN_STRONG_INLINE Roots2<T, P> sp2(const Vec3<T>& k1, const V3<T, P>& p1, cons
   const V3<T, P> u2 = (one / select(less(zero, r2), r2, one)) * p2;
   const T c = k1.dot(k2), inv_s2 = T(1) / (T(1) - c * c);
   const Pk d1 = dot(k1, u1), d2 = dot(k2, u2);
-  const Pk alpha = (d1 - c * d2) * inv_s2, beta = (d2 - c * d1) * inv_s2;
-  // |alpha k1 + beta k2|^2 = alpha^2 + beta^2 + 2 c alpha beta = alpha d1 + beta d2.
-  const Pk g2 = one - madd(alpha, d1, beta * d2);
-  const Pk ls = less(g2, Pk::all(-t)) | less(Pk::all(t) * max(r1, r2), abs(r1 - r2));
-  const Pk gamma = sqrt(max(g2, zero) * inv_s2);
+  const Pk e1 = d2 - c * d1, e2 = d1 - c * d2;  // beta s^2, alpha s^2
+  const Pk alpha = e2 * inv_s2, beta = e1 * inv_s2;
+  // g2 = s^2 (1 - |alpha k1 + beta k2|^2) = s^4 gamma^2, from the narrower circle.
+  const T s2 = T(1) - c * c;
+  const Pk rho1_sq = squared_norm(cross(k1, u1)), rho2_sq = squared_norm(cross(k2, u2));
+  const Pk g2 = select(less_equal(rho1_sq, rho2_sq), madd(rho1_sq, Pk::all(s2), -(e1 * e1)),
+                       madd(rho2_sq, Pk::all(s2), -(e2 * e2)));
+  const Pk ls = less(g2, Pk::all(-t * s2)) | less(Pk::all(t) * max(r1, r2), abs(r1 - r2));
+  const Pk gamma = sqrt(max(g2, zero)) * inv_s2;
   const Vec3<T> k12 = k1.cross(k2);
   Roots2<T, P> out;
   out.ls = ls;
