@@ -25,6 +25,8 @@ import pytest
 import geoik
 from geoik.metrics import rotation_angle, wrapped
 
+import test_spherical_intersecting as spherical_intersecting
+
 URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
 
 
@@ -39,6 +41,9 @@ def _arms():
             pass  # no family for it yet: the industrial-arms and every-6R issues
     arms.append(("ur10e calibrated",
                  geoik.Robot.from_dh(*geoik.perturbed_dh("ur10e", np.random.default_rng(3)))))
+    # spherical_two_intersecting: no bundled arm has axes 2 and 3 apart, so a tilted IRB 120
+    # and its calibrated copy (tests/test_spherical_intersecting.py).
+    arms += spherical_intersecting.arms()
     return arms
 
 
