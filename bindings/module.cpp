@@ -460,7 +460,8 @@ PYBIND11_MODULE(_core, m) {
   m.attr("near_gap") = near_gap;
 
   m.def("families", [] {
-    // The registry (geoik/families.hpp): name, title, dof, max_solutions, branch bit names.
+    // The registry (geoik/families.hpp): name, title, dof, max_solutions, branch bit names,
+    // and the axes the singular measures turn about (arm_measures: wrist, elbow; 0-based).
     py::list out;
     for_each_family([&](auto family) {
       using F = decltype(family);
@@ -468,7 +469,8 @@ PYBIND11_MODULE(_core, m) {
       for (const char* b : F::bit_names) bits.append(b);
       out.append(py::dict(py::arg("name") = F::name, py::arg("title") = F::title,
                           py::arg("dof") = F::dof, py::arg("max_solutions") = F::max_solutions,
-                          py::arg("bit_names") = bits));
+                          py::arg("bit_names") = bits,
+                          py::arg("measure_axes") = py::make_tuple(F::wrist_axis, F::elbow_axis)));
     });
     return out;
   });

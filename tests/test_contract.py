@@ -26,6 +26,8 @@ import geoik
 from geoik.metrics import rotation_angle, wrapped
 from helpers import perturbed_kin
 
+import test_spherical_intersecting as spherical_intersecting
+
 URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
 
 
@@ -43,6 +45,9 @@ def _arms():
     kuka = geoik.Robot.from_urdf(os.path.join(URDF_DIR, "kuka_kr6_r900.urdf")).kin
     arms.append(("kuka_kr6_r900 calibrated",
                  geoik.Robot(perturbed_kin(kuka, np.random.default_rng(4)))))
+    # spherical_two_intersecting: no bundled arm has axes 2 and 3 apart, so a tilted IRB 120
+    # and its calibrated copy (tests/test_spherical_intersecting.py).
+    arms += spherical_intersecting.arms()
     return arms
 
 

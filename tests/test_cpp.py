@@ -40,7 +40,11 @@ def test_core_tests(installed):
 
 def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    # -O1 -g1: the sanitizers need no more (line tables name the place of a report), and the
+    # build takes half as long as at RelWithDebInfo's -O2 -g (2 min 17 s against 4 min 27 s
+    # with three families here).
     run("cmake", "-S", ROOT, "-B", tmp_path, *generator, "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG",
         "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=OFF", "-DGEOIK_SANITIZE=ON")
     run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2))
     out = run("ctest", "--test-dir", tmp_path, "--output-on-failure")

@@ -11,13 +11,15 @@ NEAR_GAP = _core.near_gap    # rad, or a fraction of the arm's size (geoik::near
 
 
 class Family(NamedTuple):
-    """A registered family: name ("ur"), title, dof, max_solutions, and bit_names (what each
-    bit of a branch index chooses, lowest bit first)."""
+    """A registered family: name ("ur"), title, dof, max_solutions, bit_names (what each bit
+    of a branch index chooses, lowest bit first), and measure_axes: the 0-based axes its
+    wrist and elbow measures turn about (geoik::arm_measures)."""
     name: str
     title: str
     dof: int
     max_solutions: int
     bit_names: tuple
+    measure_axes: tuple
 
 
 class Condition(NamedTuple):
@@ -59,7 +61,7 @@ class Classification(NamedTuple):
 
 
 FAMILIES = tuple(Family(f["name"], f["title"], f["dof"], f["max_solutions"],
-                        tuple(f["bit_names"])) for f in _core.families())
+                        tuple(f["bit_names"]), tuple(f["measure_axes"])) for f in _core.families())
 
 
 def family(name):

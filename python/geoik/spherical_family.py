@@ -7,6 +7,7 @@ searched near a seed."""
 import numpy as np
 
 from . import arm_measures
+from . import families
 from .arm_measures import distinct, near_starts  # noqa: F401  (the hooks Robot calls)
 from .kinematics import fwdkin, rot, rot_stack
 
@@ -22,10 +23,11 @@ def reference_signs(family, kin):
       front     the wrist centre on the side of axis 1 it is on at q = 0 (an industrial arm
                 reaches forward at its zero), or where the plane of axes 1 and 2 faces;
       elbow up  the elbow's bend of an upper arm pointing up (base z) with the forearm
-                reaching forward, horizontally;
+                reaching forward, horizontally, seen along the elbow's axis;
       no flip   the wrist's side at q5 = +0.5 rad."""
     H, P = kin.H, kin.P
     h1, h2 = H[:, 0], H[:, 1]
+    h_elbow = H[:, families.family(family).measure_axes[1]]
     o = np.cumsum(P[:, :6], axis=1)
     forward = o[:, 4] - o[:, 0]
     forward = forward - h1 * (h1 @ forward)
@@ -35,7 +37,8 @@ def reference_signs(family, kin):
     forward = forward - UP * (UP @ forward)  # horizontal, as the forearm of "elbow up"
     q_flip = np.array([0.0, 0.0, 0.0, 0.0, 0.5, 0.0])
     wrist = arm_measures.measures(family, kin, q_flip[None])[0][0]
-    return (wrist, np.cross(UP, forward) @ h2, normal @ (o[:, 4] - o[:, 0]) or normal @ forward)
+    return (wrist, np.cross(UP, forward) @ h_elbow,
+            normal @ (o[:, 4] - o[:, 0]) or normal @ forward)
 
 
 class Hooks:

@@ -14,86 +14,14 @@
 #include <random>
 #include <vector>
 
+#include "check.hpp"
+
 // This file names packet types itself (lanes::Pack<double>): see detail/warnings_push.hpp.
 #pragma GCC diagnostic ignored "-Wignored-attributes"
 
-// Explicit instantiation compiles every template for both scalars, used or not.
-namespace geoik {
-template struct Kinematics<float>;
-template struct Kinematics<double>;
-template Sp1Solution<float> sp1(const Vec3f&, const Vec3f&, const Vec3f&);
-template Sp1Solution<double> sp1(const Vec3d&, const Vec3d&, const Vec3d&);
-template SolutionSet<Eigen::Vector2f, 2> sp2(const Vec3f&, const Vec3f&, const Vec3f&,
-                                             const Vec3f&);
-template SolutionSet<Eigen::Vector2d, 2> sp2(const Vec3d&, const Vec3d&, const Vec3d&,
-                                             const Vec3d&);
-template SolutionSet<float, 2> sp3(const Vec3f&, const Vec3f&, const Vec3f&, float);
-template SolutionSet<double, 2> sp3(const Vec3d&, const Vec3d&, const Vec3d&, double);
-template SolutionSet<float, 2> sp4(const Vec3f&, const Vec3f&, const Vec3f&, float);
-template SolutionSet<double, 2> sp4(const Vec3d&, const Vec3d&, const Vec3d&, double);
-template SolutionSet<Vec3f, 4> sp5(const Vec3f&, const Vec3f&, const Vec3f&, const Vec3f&,
-                                   const Vec3f&, const Vec3f&, const Vec3f&);
-template SolutionSet<Vec3d, 4> sp5(const Vec3d&, const Vec3d&, const Vec3d&, const Vec3d&,
-                                   const Vec3d&, const Vec3d&, const Vec3d&);
-template SolutionSet<Vec2<float>, 4> sp6(const Mat34<float>&, const Mat34<float>&,
-                                         const Mat34<float>&, float, float);
-template SolutionSet<Vec2<double>, 4> sp6(const Mat34<double>&, const Mat34<double>&,
-                                          const Mat34<double>&, double, double);
-template SolutionSet<float, 4> quartic_real_roots(float, float, float, float, float, float);
-template SolutionSet<double, 4> quartic_real_roots(double, double, double, double, double, double);
-template Pose<float> fwdkin(const Kinematics<float>&, const Vec6f&);
-template Pose<double> fwdkin(const Kinematics<double>&, const Vec6d&);
-template SolutionSet<Vec6f, 8> ur_ik(const Kinematics<float>&, const Mat3f&, const Vec3f&);
-template SolutionSet<Vec6d, 8> ur_ik(const Kinematics<double>&, const Mat3d&, const Vec3d&);
-template class URSolver<float>;
-template class URSolver<double>;
-template struct Kinematics<float, 7>;
-template struct Kinematics<double, 7>;
-template Pose<double> fwdkin(const Kinematics<double, 7>&, const VecN<double, 7>&);
-template Refinement<float> refine(const Kinematics<float>&, const Mat3f&, const Vec3f&,
-                                  const Vec6f&, float, float, int, float);
-template Refinement<double> refine(const Kinematics<double>&, const Mat3d&, const Vec3d&,
-                                   const Vec6d&, double, double, int, double);
-template class NearFamilySolver<URFamily, float>;
-template class NearFamilySolver<URFamily, double>;
-template Formed<float, 6> URFamily::form(const Kinematics<float>&, double);
-template Formed<double, 6> URFamily::form(const Kinematics<double>&, double);
-template Kinematics<float> URFamily::nearest(const Kinematics<float>&);
-template Kinematics<double> URFamily::nearest(const Kinematics<double>&);
-template Kinematics<double> compact(const Kinematics<double>&);
-template Kinematics<float> dh_to_kin(const Vec6f&, const Vec6f&, const Vec6f&, const Vec6f&);
-template Kinematics<double> dh_to_kin(const Vec6d&, const Vec6d&, const Vec6d&, const Vec6d&);
-template Eigen::Array<float, 32, 1> atan2_array(const Eigen::Array<float, 32, 1>&,
-                                                const Eigen::Array<float, 32, 1>&);
-template Eigen::Array<double, 32, 1> atan2_array(const Eigen::Array<double, 32, 1>&,
-                                                 const Eigen::Array<double, 32, 1>&);
-}  // namespace geoik
 
 using namespace geoik;
 
-static int passes = 0, failures = 0;
-#define CHECK(cond, ...)                                          \
-  do {                                                            \
-    if (cond) {                                                   \
-      ++passes;                                                   \
-    } else {                                                      \
-      ++failures;                                                 \
-      std::printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-      std::printf(__VA_ARGS__);                                   \
-      std::printf("\n");                                          \
-    }                                                             \
-  } while (0)
-
-template <typename T> Vec6<T> random_q(std::mt19937& rng) {
-  std::uniform_real_distribution<double> U(-3.141592653589793, 3.141592653589793);
-  Vec6<T> q;
-  for (int i = 0; i < 6; ++i) q[i] = T(U(rng));
-  return q;
-}
-
-template <typename T> double pose_error(const Pose<T>& a, const Pose<T>& b) {
-  return double((a.p - b.p).norm() + (a.R - b.R).norm());
-}
 
 // Nothing on a solve path may touch the heap: Eigen asserts on its own allocations (a
 // std::vector or new would need a malloc hook; the core uses neither, see ur_ik.hpp).
@@ -184,68 +112,7 @@ template <typename T> void test_branches() {
   }
 }
 
-// The contract of a lane-generic solver: a pose alone (scalar lane), the same pose anywhere
-// in a stack of any length (SIMD lanes, the last pass padded) and one branch alone give the
-// same bits, with wrist-singular, unreachable, far and NaN poses mixed in (singular lanes
-// beside regular ones take the select paths both ways).
-// Run on every registered family (its example arm), in float and double.
-template <typename F, typename T> void test_stack() {
-  const Kinematics<T> kin = F::template example<T>();
-  const auto solver = F::solver(kin);
-  constexpr int W = lanes::Pack<T>::size, M = F::max_solutions, D = F::dof;
-  const int n = 8 * W + 3;
-  std::mt19937 rng(29);
-  std::vector<T> R(9 * n), p(3 * n), Q(M * D * n), Q1(M * D), Qb(D * n);
-  std::unique_ptr<bool[]> ls(new bool[M * n]), ls1(new bool[M]), lsb(new bool[n]);
-  for (int i = 0; i < n; ++i) {
-    Vec6<T> q = random_q<T>(rng);
-    if (i % 5 == 1) q[4] = T(0);
-    Pose<T> X = fwdkin(kin, q);
-    if (i % 7 == 2) X.p *= T(2.5);
-    if (i == 9) X.p *= T(1e30);
-    if (i == 5) X.p[1] = std::numeric_limits<T>::quiet_NaN();
-    Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R.data() + 9 * i) = X.R;
-    Eigen::Map<Vec3<T>>(p.data() + 3 * i) = X.p;
-  }
-  const auto same = [](T a, T b) { return a == b || (std::isnan(a) && std::isnan(b)); };
-  for (int start : {0, 1, W - 1}) {
-    for (int len : {1, 2, W, W + 1, 3 * W + 2, n - start}) {
-      if (start + len > n) continue;
-      lanes::solve_poses(solver, len, R.data() + 9 * start, p.data() + 3 * start, -1, Q.data(),
-                         ls.get());
-      int differ = 0;
-      for (int i = 0; i < len; ++i) {
-        lanes::solve_pose(solver, R.data() + 9 * (start + i), p.data() + 3 * (start + i), -1,
-                          Q1.data(), ls1.get());
-        for (int k = 0; k < M * D; ++k) differ += !same(Q1[k], Q[M * D * i + k]);
-        for (int j = 0; j < M; ++j) differ += ls1[j] != ls[M * i + j];
-      }
-      CHECK(differ == 0, "%s stack [%d, %d): %d values differ from the poses alone", F::name,
-            start, start + len, differ);
-    }
-  }
-  lanes::solve_poses(solver, n, R.data(), p.data(), -1, Q.data(), ls.get());
-  for (int b = 0; b < M; ++b) {
-    lanes::solve_poses(solver, n, R.data(), p.data(), b, Qb.data(), lsb.get());
-    int differ = 0;
-    for (int i = 0; i < n; ++i) {
-      differ += lsb[i] != ls[M * i + b];
-      for (int k = 0; k < D; ++k) differ += !same(Qb[D * i + k], Q[M * D * i + D * b + k]);
-      lanes::solve_pose(solver, R.data() + 9 * i, p.data() + 3 * i, b, Q1.data(), ls1.get());
-      differ += ls1[0] != ls[M * i + b];
-      for (int k = 0; k < D; ++k) differ += !same(Q1[k], Q[M * D * i + D * b + k]);
-    }
-    CHECK(differ == 0, "%s branch %d alone: %d values differ from the stack's solution", F::name,
-          b, differ);
-  }
-  for (int j = 0; j < M; ++j) {
-    CHECK(std::isnan(Q[M * D * 5 + D * j]) && ls[M * 5 + j], "NaN pose: solution %d", j);
-    bool finite = true;
-    for (int k = 0; k < D; ++k) finite = finite && std::isfinite(Q[M * D * 9 + D * j + k]);
-    CHECK(ls[M * 9 + j] && finite,
-          "a pose 1e30 away: solution %d must be finite and flagged least-squares", j);
-  }
-}
+
 
 // Levenberg-Marquardt from a start 0.01 rad off every joint converges to the pose.
 void test_refine() {
@@ -686,10 +553,7 @@ int main() {
   test_zero_pose<float>(5e-3, 1e-5);
   test_nan<double>();
   test_nan<float>();
-  for_each_family([](auto family) {
-    test_stack<decltype(family), double>();
-    test_stack<decltype(family), float>();
-  });
+  test_families();  // test_families.cpp: the contract of every registered family
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
   test_calibrated<float>(8e-6, 1e-3, 0.98);
@@ -707,6 +571,6 @@ int main() {
   test_quartic<float>(4.0);
   test_sp56<double>(1e-14, 1e-6, 0, 20000);
   test_sp56<float>(1e-5, 2e-2, 8, 20000);
-  std::printf("%d passed, %d failed\n", passes, failures);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::printf("%d passed, %d failed\n", check::passes, check::failures);
+  return check::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -158,11 +158,6 @@ class SphericalTwoParallelSolver
     const lanes::Pose06<T, P> X6 = lanes::pose06(X, kin_, far_);
     const V3& p_06 = X6.p;  // the wrist centre from joint 1's origin
     const V3 R_06_h6 = X6.times(h6_);
-    const auto transposed = [&](const V3& a) {  // R_06^T a
-      return V3{X6.R[0][0] * a.x + X6.R[1][0] * a.y + X6.R[2][0] * a.z,
-                X6.R[0][1] * a.x + X6.R[1][1] * a.y + X6.R[2][1] * a.z,
-                X6.R[0][2] * a.x + X6.R[1][2] * a.y + X6.R[2][2] * a.z};
-    };
 
     const Pk a1_s = lanes::dot(g1_s_, p_06), a1_c = lanes::dot(g1_c_, p_06);
     const Pk t1 = fold_ * lanes::sqrt(lanes::squared_norm(p_06));
@@ -196,7 +191,7 @@ class SphericalTwoParallelSolver
         // y = R_36^T h4 = R_06^T R_03 h4 for q6.
         const CS c23{c2.c * c3.c - c2.s * c3.s, c2.s * c3.c + c2.c * c3.s};
         const V3 v = lanes::rotate(h2_, c23.inverse(), v1);
-        const V3 y = transposed(lanes::rotate(h1_, c1, lanes::rotate(h2_, c23, wrist_.h4())));
+        const V3 y = X6.transposed_times(lanes::rotate(h1_, c1, lanes::rotate(h2_, c23, wrist_.h4())));
         const V3 h6xy = lanes::cross(h6_, y), h6xh6xy = lanes::cross(h6_, h6xy);
         const lanes::Roots<T, P> q5 = wrist_.q5(v);
 
