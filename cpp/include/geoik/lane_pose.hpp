@@ -23,11 +23,6 @@ template <typename T, typename P> struct Pose06 {
             R[1][0] * v.x() + R[1][1] * v.y() + R[1][2] * v.z(),
             R[2][0] * v.x() + R[2][1] * v.y() + R[2][2] * v.z()};
   }
-  /// R_06^T a, per lane.
-  V3<T, P> transposed_times(const V3<T, P>& a) const {
-    return {R[0][0] * a.x + R[1][0] * a.y + R[2][0] * a.z, R[0][1] * a.x + R[1][1] * a.y + R[2][1] * a.z,
-            R[0][2] * a.x + R[1][2] * a.y + R[2][2] * a.z};
-  }
 };
 
 /// The pose of frame 6 for the tool pose X on kin. A p_06 beyond `far` (a million arm sizes)

@@ -157,7 +157,7 @@ class SphericalTwoIntersectingSolver
 
     const lanes::Pose06<T, P> X6 = lanes::pose06(X, kin_, far_);
     const V3& p_06 = X6.p;  // the wrist centre from joint 1's origin (the shoulder point)
-    const V3 R_06_h6 = X6.times(h6_);
+    const V3 R_06_h6 = X6.times(h6_), R_06_x6 = X6.times(wrist_.x6());
     const Pk r2 = lanes::squared_norm(p_06);
     // The centre on axis 1: every q1 places it; the shoulder's two branches take 0 and pi.
     const Pk free = lanes::less_equal(lanes::squared_norm(lanes::cross(h1_, p_06)), zero);
@@ -179,29 +179,20 @@ class SphericalTwoIntersectingSolver
         const CS c2 = pick_cs(s2.t2[0], s2.t2[1], 2, b1);
         put(2 + i13, c1_inv.inverse());
         put(6 + i13, c2);
-        // The pose's h6 seen from frame 3, v = R_36 h6, and y = R_36^T h4 = R_06^T R_03 h4.
-        const CS c2_inv = c2.inverse(), c3_inv = c3.inverse(), c1 = c1_inv.inverse();
+        // The pose's h6 and x6 seen from frame 3.
+        const CS c2_inv = c2.inverse(), c3_inv = c3.inverse();
         const V3 v = lanes::rotate(h3_, c3_inv, lanes::rotate(h2_, c2_inv, lanes::rotate(h1_, c1_inv, R_06_h6)));
-        const V3 y = X6.transposed_times(
-            lanes::rotate(h1_, c1, lanes::rotate(h2_, c2, lanes::rotate(h3_, c3, wrist_.h4()))));
-        const V3 h6xy = lanes::cross(h6_, y), h6xh6xy = lanes::cross(h6_, h6xy);
+        const V3 u = lanes::rotate(h3_, c3_inv, lanes::rotate(h2_, c2_inv, lanes::rotate(h1_, c1_inv, R_06_x6)));
         const lanes::Roots<T, P> q5 = wrist_.q5(v);
 
         for (int b5 = 0; b5 < roots; ++b5) {
           const int i = 4 * b1 + 2 * b3 + b5;
           const CS c5 = pick(q5, 0, b5);
           put(10 + i, c5);
-          Pk y4, x4, y6, x6;
-          const Pk near = wrist_.q4(v, c5, y4, x4);
-          put_xy(18 + i, y4, x4);
-          wrist_.q6(h6xy, h6xh6xy, c5, y6, x6);
-          if (lanes::any(near)) {  // next to the wrist singularity q6 follows q4
-            const V3 u = lanes::rotate(h3_, c3_inv, lanes::rotate(h2_, c2_inv,
-                                       lanes::rotate(h1_, c1_inv, X6.times(wrist_.x6()))));
-            Pk ya, xa;
-            wrist_.q6_after(u, y4, x4, c5, ya, xa);
-            y6 = lanes::select(near, ya, y6), x6 = lanes::select(near, xa, x6);
-          }
+          const CS c4 = wrist_.q4(v, c5);
+          put(18 + i, c4);
+          Pk y6, x6;
+          wrist_.q6(u, c4, c5, y6, x6);
           put_xy(26 + i, y6, x6);
           flag(i, q3.ls | s2.ls | q5.ls | X6.far);
         }

@@ -157,7 +157,7 @@ class SphericalTwoParallelSolver
 
     const lanes::Pose06<T, P> X6 = lanes::pose06(X, kin_, far_);
     const V3& p_06 = X6.p;  // the wrist centre from joint 1's origin
-    const V3 R_06_h6 = X6.times(h6_);
+    const V3 R_06_h6 = X6.times(h6_), R_06_x6 = X6.times(wrist_.x6());
 
     const Pk a1_s = lanes::dot(g1_s_, p_06), a1_c = lanes::dot(g1_c_, p_06);
     const Pk t1 = fold_ * lanes::sqrt(lanes::squared_norm(p_06));
@@ -171,9 +171,10 @@ class SphericalTwoParallelSolver
     for (int b1 = 0; b1 < roots; ++b1) {
       const CS c1 = pick(q1, 2, b1), c1_inv = c1.inverse();
       put(b1, c1);
-      // Seen from frame 1: the centre from joint origin 2, and the pose's h6.
-      const V3 d = lanes::rotate(h1_, c1_inv, p_06) - V3::all(p_12_);
+      // Seen from frame 1: the centre, and the pose's h6 and x6.
+      const V3 d = lanes::rotate(h1_, c1_inv, p_06) - V3::all(p_12_);  // from joint origin 2
       const V3 v1 = lanes::rotate(h1_, c1_inv, R_06_h6);
+      const V3 u1 = lanes::rotate(h1_, c1_inv, R_06_x6);
       const lanes::Roots<T, P> q3 =
           lanes::sp4(Pk::all(a3_s_), Pk::all(a3_c_),
                      half_l2_ - T(0.5) * lanes::squared_norm(d) - b3_, Pk::all(t3_));
@@ -187,29 +188,19 @@ class SphericalTwoParallelSolver
         const V3 kxp = lanes::cross(h2_, p_24);
         const CS c2 = lanes::unit_pair(-lanes::dot(lanes::cross(h2_, kxp), d), lanes::dot(kxp, d));
         put(6 + i13, c2);
-        // Frame 3 is frame 1 turned by q2 + q3 about h2 (h3 = h2): v = R_36 h6, and
-        // y = R_36^T h4 = R_06^T R_03 h4 for q6.
-        const CS c23{c2.c * c3.c - c2.s * c3.s, c2.s * c3.c + c2.c * c3.s};
-        const V3 v = lanes::rotate(h2_, c23.inverse(), v1);
-        const V3 y = X6.transposed_times(lanes::rotate(h1_, c1, lanes::rotate(h2_, c23, wrist_.h4())));
-        const V3 h6xy = lanes::cross(h6_, y), h6xh6xy = lanes::cross(h6_, h6xy);
+        // Frame 3 is frame 1 turned by q2 + q3 about h2 (h3 = h2).
+        const CS c23_inv{c2.c * c3.c - c2.s * c3.s, -(c2.s * c3.c + c2.c * c3.s)};
+        const V3 v = lanes::rotate(h2_, c23_inv, v1), u = lanes::rotate(h2_, c23_inv, u1);
         const lanes::Roots<T, P> q5 = wrist_.q5(v);
 
         for (int b5 = 0; b5 < roots; ++b5) {
           const int i = 4 * b1 + 2 * b3 + b5;
           const CS c5 = pick(q5, 0, b5);
           put(10 + i, c5);
-          Pk y4, x4, y6, x6;
-          const Pk near = wrist_.q4(v, c5, y4, x4);
-          put_xy(18 + i, y4, x4);
-          wrist_.q6(h6xy, h6xh6xy, c5, y6, x6);
-          if (lanes::any(near)) {  // next to the wrist singularity q6 follows q4
-            const V3 u = lanes::rotate(h2_, c23.inverse(),
-                                       lanes::rotate(h1_, c1_inv, X6.times(wrist_.x6())));
-            Pk ya, xa;
-            wrist_.q6_after(u, y4, x4, c5, ya, xa);
-            y6 = lanes::select(near, ya, y6), x6 = lanes::select(near, xa, x6);
-          }
+          const CS c4 = wrist_.q4(v, c5);
+          put(18 + i, c4);
+          Pk y6, x6;
+          wrist_.q6(u, c4, c5, y6, x6);
           put_xy(26 + i, y6, x6);
           // A Subproblem 4 set is all exact or a single least-squares root: ls speaks for it.
           flag(i, q1.ls | q3.ls | q5.ls | X6.far);

@@ -64,17 +64,14 @@ template <typename T> void centre_wrist(const Kinematics<T>& from, Kinematics<T>
   to.P.col(6) = o6 + p_6T - centre;
 }
 
-/// The wrist's solve per lane: R_34 R_45 R_56 = R_36, read through the pose's v = R_36 h6 and
-/// y = R_36^T h4 (frame 3's h4 seen from frame 6), both per shoulder and elbow root.
+/// The wrist's solve per lane: R_34 R_45 R_56 = R_36, read through v = R_36 h6 and
+/// u = R_36 x6 (x6 perpendicular to h6), both the pose's, seen from frame 3.
 ///   q5   cone form of SP4   h4^T R(h5, q5) h6 = h4^T v   (lanes::Cone: two roots, digits kept
 ///                           next to the singularity, where h6 turned lines up with h4)
-///   q4   SP1                R(h4, q4) w = v,  w = R(h5, q5) h6
-///   q6   SP1                R(h6, q6) y = R(h5, -q5) h4   (R_34^T h4 = h4)
-/// q4 and q6 each come to eps / |sin q5|, their errors adding along h4: within 1e-2 of the
-/// singularity (|h4 x w| < 1e-2) q6 follows q4 instead, by SP1 on the whole rotation,
-/// R(h6, q6) x6 = R_45^T R_34^T R_36 x6, so that the orientation stays exact to rounding.
-/// At the singularity (w and v on the axis h4 within rounding) only q4 + q6 is fixed: q4 = 0
-/// is taken, and q6 completes the orientation.
+///   q4   SP1                R(h4, q4) w = v, w = R(h5, q5) h6
+///   q6   SP1                R(h6, q6) x6 = R_45^T R_34^T u
+/// At the wrist singularity (w and v on the axis h4 within rounding) only q4 + q6 is fixed:
+/// q4 = 0 is taken, and q6 completes the orientation exactly.
 template <typename T> class Wrist {
  public:
   Wrist() = default;
@@ -82,42 +79,28 @@ template <typename T> class Wrist {
       : h4_(h4), h5_(h5), h6_(h6), x6_(perpendicular(h6)), y6_(h6.cross(perpendicular(h6))),
         cone_(h4, h5, h6), eps2_(tol<T>() * tol<T>()) {}
 
-  const Vec3<T>& h4() const { return h4_; }
   const Vec3<T>& x6() const { return x6_; }
 
   template <typename P> lanes::Roots<T, P> q5(const lanes::V3<T, P>& v) const {
     return cone_.solve(lanes::dot(h4_, v), lanes::squared_norm(lanes::cross(h4_, v)));
   }
 
-  /// q4's atan2 arguments (y, x) for root c5; returns the lanes next to the singularity,
-  /// where q6 must follow q4 (q6_after).
   template <typename P>
-  lanes::Pack<T, P> q4(const lanes::V3<T, P>& v, const lanes::CS<T, P>& c5, lanes::Pack<T, P>& y,
-                       lanes::Pack<T, P>& x) const {
+  lanes::CS<T, P> q4(const lanes::V3<T, P>& v, const lanes::CS<T, P>& c5) const {
     using Pk = lanes::Pack<T, P>;
     const lanes::V3<T, P> w = lanes::rotate(h5_, c5, h6_);
     const lanes::V3<T, P> kxw = lanes::cross(h4_, w);
-    const Pk sin2 = lanes::squared_norm(kxw);
+    const lanes::CS<T, P> c4 =
+        lanes::unit_pair(-lanes::dot(lanes::cross(h4_, kxw), v), lanes::dot(kxw, v));
     const Pk singular = lanes::less_equal(
-        lanes::min(sin2, lanes::squared_norm(lanes::cross(h4_, v))), Pk::all(eps2_));
-    y = lanes::select(singular, Pk::all(T(0)), lanes::dot(kxw, v));
-    x = lanes::select(singular, Pk::all(T(1)), -lanes::dot(lanes::cross(h4_, kxw), v));
-    return lanes::less(sin2, Pk::all(T(1e-4)));
+        lanes::min(lanes::squared_norm(kxw), lanes::squared_norm(lanes::cross(h4_, v))), Pk::all(eps2_));
+    return {lanes::select(singular, Pk::all(T(1)), c4.c), lanes::select(singular, Pk::all(T(0)), c4.s)};
   }
 
-  /// q6's atan2 arguments from h6 x y and h6 x (h6 x y), y = R_36^T h4: no q4 needed.
+  /// q6's atan2 arguments (y, x).
   template <typename P>
-  void q6(const lanes::V3<T, P>& h6xy, const lanes::V3<T, P>& h6xh6xy, const lanes::CS<T, P>& c5,
+  void q6(const lanes::V3<T, P>& u, const lanes::CS<T, P>& c4, const lanes::CS<T, P>& c5,
           lanes::Pack<T, P>& y, lanes::Pack<T, P>& x) const {
-    const lanes::V3<T, P> target = lanes::rotate(h5_, c5.inverse(), h4_);
-    y = lanes::dot(h6xy, target), x = -lanes::dot(h6xh6xy, target);
-  }
-
-  /// q6's atan2 arguments following q4 (atan2 arguments y4, x4), from u = R_36 x6.
-  template <typename P>
-  void q6_after(const lanes::V3<T, P>& u, lanes::Pack<T, P> y4, lanes::Pack<T, P> x4,
-                const lanes::CS<T, P>& c5, lanes::Pack<T, P>& y, lanes::Pack<T, P>& x) const {
-    const lanes::CS<T, P> c4 = lanes::unit_pair(x4, y4);
     const lanes::V3<T, P> R_56_x6 = lanes::rotate(h5_, c5.inverse(), lanes::rotate(h4_, c4.inverse(), u));
     y = lanes::dot(y6_, R_56_x6), x = lanes::dot(x6_, R_56_x6);
   }
