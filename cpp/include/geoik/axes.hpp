@@ -32,6 +32,19 @@ CommonPoint<T> common_point(const Vec3<T>& h_a, const Vec3<T>& h_b, const Vec3<T
   return {t, u, (t * h_a - u * h_b - p_ab).norm()};
 }
 
+/// Joint origins a and a+1 (0-based) moved to where axes a and a+1 meet (nearly: their
+/// closest points), which changes no forward kinematics since a POE origin may slide along
+/// its axis: p_{a,a+1} = t h_a - u h_{a+1}  =>  p_{a-1,a} += t h_a, p_{a,a+1} = 0,
+/// p_{a+1,a+2} -= u h_{a+1}. Read from `from`, written to `to` (the same arm, or a form of it
+/// with the same axes a and a+1).
+template <typename T, int N> void meet_axes(const Kinematics<T, N>& from, Kinematics<T, N>& to, int a) {
+  const Vec3<T> h_a = from.H.col(a), h_b = from.H.col(a + 1);
+  const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(from.P.col(a + 1)));
+  to.P.col(a) += X.t * h_a;
+  to.P.col(a + 1).setZero();
+  to.P.col(a + 2) -= X.u * h_b;
+}
+
 /// sin of the angle between axes i and j (0-based); 0 for parallel or antiparallel axes.
 template <typename T, int N> T axis_angle_sin(const Kinematics<T, N>& kin, int i, int j) {
   return kin.H.col(i).cross(kin.H.col(j)).norm();

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "geoik/axes.hpp"
@@ -58,6 +59,17 @@ inline std::string axes_name(int i, int j) {
   return "axes " + std::to_string(i + 1) + " and " + std::to_string(j + 1);
 }
 }  // namespace detail
+
+/// Throws std::invalid_argument naming the first condition whose gap exceeds max_gap and by
+/// how much, after `what` ("not a UR-style arm: "); the tolerance is named for near_gap.
+template <typename Conditions>
+void require_conditions(const Conditions& conditions, double max_gap, const char* what) {
+  for (const Condition& c : conditions)
+    if (!(c.gap <= max_gap))
+      throw std::invalid_argument(std::string(what) + c.what + " fails by " + detail::num(c.gap) +
+                                  (c.is_angle ? " rad" : " of the arm's size") +
+                                  (max_gap == near_gap ? " (tolerance " + detail::num(near_gap) + ")" : ""));
+}
 
 /// The same kinematics with each joint origin slid along its axis to the point nearest the
 /// previous joint's origin. DH origins of nearly parallel axes lie hundreds of metres away

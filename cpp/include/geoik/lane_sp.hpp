@@ -7,6 +7,7 @@
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,6 +22,28 @@ template <typename T, typename P> struct Roots {
   CS<T, P> r[2];
   Pack<T, P> ls;
 };
+
+/// The three bits of a branch index in [0, 8) per lane, lowest first, as masks: {branch odd,
+/// (branch mod 4) >= 2, branch >= 4}. Every 8-solution family names its branch 4 a + 2 b + c.
+template <typename T, typename P> std::array<Pack<T, P>, 3> branch_bits(Pack<T, P> branch) {
+  using Pk = Pack<T, P>;
+  const Pk one = Pk::all(T(1)), zero = Pk::all(T(0));
+  const Pk high = less(Pk::all(T(3.5)), branch);
+  const Pk r = branch - T(4) * select(high, one, zero);
+  const Pk middle = less(Pk::all(T(1.5)), r);
+  const Pk low = less(Pk::all(T(0.5)), r - T(2) * select(middle, one, zero));
+  return {low, middle, high};
+}
+
+/// Root b of r, or with per_lane the root each lane's bit mask chooses (bits[bit] set: the
+/// second): how a family's chain runs every branch or one branch per lane with one code.
+template <bool per_lane, typename T, typename P>
+EIGEN_STRONG_INLINE CS<T, P> pick_root(const Roots<T, P>& r, const Pack<T, P>* bits, int bit, int b) {
+  if constexpr (per_lane)
+    return {select(bits[bit], r.r[1].c, r.r[0].c), select(bits[bit], r.r[1].s, r.r[0].s)};
+  else
+    return r.r[b];
+}
 
 /// (sin, cos) = b (a_s, a_c) +- xi (a_c, -a_s), both of norm sqrt((b^2 + xi^2) |A|^2);
 /// (1, 0) where that norm is zero, as atan2(0, 0) = 0.

@@ -6,6 +6,7 @@
 
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
+#include <array>
 #include <limits>
 
 #include "geoik/frames.hpp"
@@ -18,6 +19,12 @@ template <typename T, typename P = typename lanes::Pack<T>::Packet> struct ArmMe
   lanes::Pack<T, P> wrist;     // (h_w x h6).h5: sine of the angle between axes w and 6
   lanes::Pack<T, P> elbow;     // sine of the angle from upper arm to forearm about axis e
   lanes::Pack<T, P> shoulder;  // wrist centre's signed distance (m) from the plane of axes 1, 2
+
+  /// The three for the near-family path's branch check: the shoulder's distance over the
+  /// arm's size, so the check's band is scale-free too.
+  std::array<lanes::Pack<T, P>, 3> relative(T size) const {
+    return {wrist, elbow, shoulder * (T(1) / size)};
+  }
 };
 
 /// The measures of q per lane, on kinematics in the family's form: joint origin 5 is the

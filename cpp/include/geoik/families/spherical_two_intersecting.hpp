@@ -102,18 +102,13 @@ class SphericalTwoIntersectingSolver
                           lanes::SolutionsOut<T, P, 1, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b3 = (branch mod 4) >= 2, b5 = branch odd.
-    const Pk one = Pk::all(T(1)), zero = Pk::all(T(0));
-    const Pk b1 = lanes::less(Pk::all(T(3.5)), branch);
-    const Pk r = branch - T(4) * lanes::select(b1, one, zero);
-    const Pk b3 = lanes::less(Pk::all(T(1.5)), r);
-    const Pk b5 = lanes::less(Pk::all(T(0.5)), r - T(2) * lanes::select(b3, one, zero));
-    const Pk bits[3] = {b5, b3, b1};
+    const std::array<Pk, 3> bits = lanes::branch_bits(branch);
     // Branch 0's slots: q3 0, q1 2, q2 6, q5 10, q4 18, q6 26.
     std::array<Pk, 6> y, x, a;
     const auto slot = [](int i) {
       return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 18) + int(i >= 26);
     };
-    chain<true>(X, bits, [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
+    chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
                 [&](int, Pk ls) { out.ls[0] = ls; });
     lanes::atan2_lanes(y, x, a);
     assemble(a[1], a[2], a[0], a[3], a[4], a[5], out.q[0]);
@@ -246,9 +241,9 @@ struct SphericalTwoIntersectingFamily {
   /// fails by more than max_gap.
   template <typename T>
   static Formed<T, 6> form(const Kinematics<T>& kin, double max_gap = exact_gap) {
-    check(kin, max_gap, "not a spherical-wrist arm with axes 1 and 2 intersecting: ");
+    require_conditions(conditions(kin), max_gap, "not a spherical-wrist arm with axes 1 and 2 intersecting: ");
     Formed<T, 6> f{kin, {1, 1, 1, 1, 1, 1}};
-    meet12(f.kin);
+    meet_axes(kin, f.kin, 0);
     spherical::centre_wrist(Kinematics<T>(f.kin), f.kin);
     return f;
   }
@@ -258,9 +253,9 @@ struct SphericalTwoIntersectingFamily {
   /// axis 2), joint origins 4, 5, 6 at the mean of the wrist's two centre points. The axes'
   /// directions are kept.
   template <typename T> static Kinematics<T> nearest(const Kinematics<T>& kin) {
-    check(kin, near_gap, "not a nearly spherical-wrist arm with axes 1 and 2 intersecting: ");
+    require_conditions(conditions(kin), near_gap, "not a nearly spherical-wrist arm with axes 1 and 2 intersecting: ");
     Kinematics<T> k = compact(kin);
-    meet12(k);
+    meet_axes(k, k, 0);
     spherical::centre_wrist(Kinematics<T>(k), k);
     return k;
   }
@@ -284,8 +279,7 @@ struct SphericalTwoIntersectingFamily {
   template <typename T, typename P>
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
                                                    const lanes::Joints<T, P>& q, T size) {
-    const ArmMeasures<T, P> m = arm_measures(nominal, q, wrist_axis, elbow_axis);
-    return {m.wrist, m.elbow, m.shoulder * (T(1) / size)};
+    return arm_measures(nominal, q, wrist_axis, elbow_axis).relative(size);
   }
   static constexpr int measure_count = 3;
   static constexpr int wrist_axis = 3, elbow_axis = 2;
@@ -315,24 +309,6 @@ struct SphericalTwoIntersectingFamily {
     return kin;
   }
 
- private:
-  /// Joint origins 1 and 2 moved to where axes 1 and 2 meet (nearly: their closest points):
-  /// p_12 = t h1 - u h2  =>  p_01 += t h1, p_12 = 0, p_23 -= u h2.
-  template <typename T> static void meet12(Kinematics<T>& k) {
-    const Vec3<T> h1 = k.H.col(0), h2 = k.H.col(1);
-    const CommonPoint<T> X = common_point(h1, h2, Vec3<T>(k.P.col(1)));
-    k.P.col(0) += X.t * h1;
-    k.P.col(1).setZero();
-    k.P.col(2) -= X.u * h2;
-  }
-
-  template <typename T> static void check(const Kinematics<T>& kin, double max_gap, const char* what) {
-    for (const Condition& c : conditions(kin))
-      if (!(c.gap <= max_gap))
-        throw std::invalid_argument(std::string(what) + c.what + " fails by " + detail::num(c.gap) +
-                                    (c.is_angle ? " rad" : " of the arm's size") +
-                                    (max_gap == near_gap ? " (tolerance " + detail::num(near_gap) + ")" : ""));
-  }
 };
 
 }  // namespace geoik

@@ -105,18 +105,13 @@ class SphericalTwoParallelSolver
                           lanes::SolutionsOut<T, P, 1, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b3 = (branch mod 4) >= 2, b5 = branch odd.
-    const Pk one = Pk::all(T(1)), zero = Pk::all(T(0));
-    const Pk b1 = lanes::less(Pk::all(T(3.5)), branch);
-    const Pk r = branch - T(4) * lanes::select(b1, one, zero);
-    const Pk b3 = lanes::less(Pk::all(T(1.5)), r);
-    const Pk b5 = lanes::less(Pk::all(T(0.5)), r - T(2) * lanes::select(b3, one, zero));
-    const Pk bits[3] = {b5, b3, b1};
+    const std::array<Pk, 3> bits = lanes::branch_bits(branch);
     // Branch 0's slots: q1 0, q3 2, q2 6, q5 10, q4 18, q6 26.
     std::array<Pk, 6> y, x, a;
     const auto slot = [](int i) {
       return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 18) + int(i >= 26);
     };
-    chain<true>(X, bits, [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
+    chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
                 [&](int, Pk ls) { out.ls[0] = ls; });
     lanes::atan2_lanes(y, x, a);
     assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
@@ -147,11 +142,7 @@ class SphericalTwoParallelSolver
     using CS = lanes::CS<T, P>;
     constexpr int roots = per_lane ? 1 : 2;
     const auto pick = [&](const lanes::Roots<T, P>& r, int bit, int b) {
-      if constexpr (per_lane)
-        return CS{lanes::select(bits[bit], r.r[1].c, r.r[0].c),
-                  lanes::select(bits[bit], r.r[1].s, r.r[0].s)};
-      else
-        return r.r[b];
+      return lanes::pick_root<per_lane>(r, bits, bit, b);
     };
     const auto put = [&](int i, const CS& c) { put_xy(i, c.s, c.c); };
 
@@ -250,7 +241,7 @@ struct SphericalTwoParallelFamily {
   /// std::invalid_argument naming the first condition that fails by more than max_gap.
   template <typename T>
   static Formed<T, 6> form(const Kinematics<T>& kin, double max_gap = exact_gap) {
-    check(kin, max_gap, "not a spherical-wrist arm with axes 2 and 3 parallel: ");
+    require_conditions(conditions(kin), max_gap, "not a spherical-wrist arm with axes 2 and 3 parallel: ");
     Formed<T, 6> f{kin, {1, 1, 1, 1, 1, 1}};
     if (kin.H.col(2).dot(kin.H.col(1)) < T(0)) f.kin.H.col(2) *= T(-1), f.sign[2] = T(-1);
     f.kin.H.col(2) = f.kin.H.col(1);  // equal to rounding; the solver takes them as one
@@ -262,7 +253,7 @@ struct SphericalTwoParallelFamily {
   /// axes 2 and 3 replaced by their mean direction (each keeping its sense), joint origins
   /// 4, 5, 6 at the mean of the wrist's two centre points.
   template <typename T> static Kinematics<T> nearest(const Kinematics<T>& kin) {
-    check(kin, near_gap, "not a nearly spherical-wrist arm with axes 2 and 3 parallel: ");
+    require_conditions(conditions(kin), near_gap, "not a nearly spherical-wrist arm with axes 2 and 3 parallel: ");
     Kinematics<T> k = compact(kin);
     const T s3 = k.H.col(2).dot(k.H.col(1)) < T(0) ? T(-1) : T(1);
     const Vec3<T> mean = (k.H.col(1) + s3 * k.H.col(2)).normalized();
@@ -287,8 +278,7 @@ struct SphericalTwoParallelFamily {
   template <typename T, typename P>
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
                                                    const lanes::Joints<T, P>& q, T size) {
-    const ArmMeasures<T, P> m = arm_measures(nominal, q, wrist_axis, elbow_axis);
-    return {m.wrist, m.elbow, m.shoulder * (T(1) / size)};
+    return arm_measures(nominal, q, wrist_axis, elbow_axis).relative(size);
   }
   static constexpr int measure_count = 3;
   static constexpr int wrist_axis = 3, elbow_axis = 1;
@@ -314,15 +304,6 @@ struct SphericalTwoParallelFamily {
                 0, 1, 0,
                 -1, 0, 0;
     return kin;
-  }
-
- private:
-  template <typename T> static void check(const Kinematics<T>& kin, double max_gap, const char* what) {
-    for (const Condition& c : conditions(kin))
-      if (!(c.gap <= max_gap))
-        throw std::invalid_argument(std::string(what) + c.what + " fails by " + detail::num(c.gap) +
-                                    (c.is_angle ? " rad" : " of the arm's size") +
-                                    (max_gap == near_gap ? " (tolerance " + detail::num(near_gap) + ")" : ""));
   }
 };
 

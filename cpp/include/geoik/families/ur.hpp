@@ -134,18 +134,13 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
                           lanes::SolutionsOut<T, P, 1, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b5 = (branch mod 4) >= 2, b3 = branch odd.
-    const Pk one = Pk::all(T(1)), zero = Pk::all(T(0));
-    const Pk b1 = lanes::less(Pk::all(T(3.5)), branch);
-    const Pk r5 = branch - T(4) * lanes::select(b1, one, zero);
-    const Pk b5 = lanes::less(Pk::all(T(1.5)), r5);
-    const Pk b3 = lanes::less(Pk::all(T(0.5)), r5 - T(2) * lanes::select(b5, one, zero));
-    const Pk bits[3] = {b3, b5, b1};
+    const std::array<Pk, 3> bits = lanes::branch_bits(branch);
     // The angles of branch 0's slots: q1 0, q5 2, q14 6, q6 10, q3 14, q2 22.
     std::array<Pk, 6> y, x, a;
     const auto slot = [](int i) {
       return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 14) + int(i >= 22);
     };
-    chain<true>(X, bits, [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
+    chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
                 [&](int, Pk ls) { out.ls[0] = ls; });
     lanes::atan2_lanes(y, x, a);
     assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
@@ -225,11 +220,7 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
     using CS = lanes::CS<T, P>;
     constexpr int roots = per_lane ? 1 : 2;
     const auto pick = [&](const lanes::Roots<T, P>& r, int bit, int b) {
-      if constexpr (per_lane)
-        return CS{lanes::select(bits[bit], r.r[1].c, r.r[0].c),
-                  lanes::select(bits[bit], r.r[1].s, r.r[0].s)};
-      else
-        return r.r[b];
+      return lanes::pick_root<per_lane>(r, bits, bit, b);
     };
     const auto put = [&](int i, const CS& a) { put_xy(i, a.s, a.c); };
     const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
@@ -354,10 +345,7 @@ struct URFamily {
   /// max_gap (exact_gap: rounding), and by how much.
   template <typename T>
   static Formed<T, 6> form(const Kinematics<T>& kin, double max_gap = exact_gap) {
-    for (const Condition& c : conditions(kin))
-      if (!(c.gap <= max_gap))
-        throw std::invalid_argument(std::string("not a UR-style arm: ") + c.what + " fails by " +
-                                    detail::num(c.gap) + (c.is_angle ? " rad" : " of the arm's size"));
+    require_conditions(conditions(kin), max_gap, "not a UR-style arm: ");
     Formed<T, 6> f{kin, {1, 1, 1, 1, 1, 1}};
     for (int j : {2, 3})
       if (kin.H.col(j).dot(kin.H.col(1)) < T(0)) f.kin.H.col(j) *= T(-1), f.sign[j] = T(-1);
@@ -376,12 +364,7 @@ struct URFamily {
     for (int j : {2, 3}) s[j] = k.H.col(j).dot(h2) < T(0) ? T(-1) : T(1);
     const Vec3<T> mean = (k.H.col(1) + s[2] * k.H.col(2) + s[3] * k.H.col(3)).normalized();
     for (int j : {1, 2, 3}) k.H.col(j) = s[j] * mean;
-    for (const Condition& c : conditions(kin))
-      if (!(c.gap <= near_gap))
-        throw std::invalid_argument(std::string("not a nearly UR-style arm: ") + c.what +
-                                    " fails by " + detail::num(c.gap) +
-                                    (c.is_angle ? " rad" : " of the arm's size") +
-                                    " (tolerance " + detail::num(near_gap) + ")");
+    require_conditions(conditions(kin), near_gap, "not a nearly UR-style arm: ");
     meet(k, k);
     return k;
   }
@@ -390,13 +373,7 @@ struct URFamily {
   /// and 5 and 6 likewise: p_12 = t h1 - u h2  =>  p_01 += t h1, p_12 = 0, p_23 -= u h2.
   /// Read from `from`, written to `to` (the same arm, or its form: axes 1, 2, 5, 6 alike).
   template <typename T> static void meet(const Kinematics<T>& from, Kinematics<T>& to) {
-    for (int a : {0, 4}) {  // the pairs (1, 2) and (5, 6), 0-based first joint
-      const Vec3<T> h_a = from.H.col(a), h_b = from.H.col(a + 1);
-      const CommonPoint<T> X = common_point(h_a, h_b, Vec3<T>(from.P.col(a + 1)));
-      to.P.col(a) += X.t * h_a;
-      to.P.col(a + 1).setZero();
-      to.P.col(a + 2) -= X.u * h_b;
-    }
+    for (int a : {0, 4}) meet_axes(from, to, a);  // the pairs (1, 2) and (5, 6)
   }
 
   template <typename T> static Solver<T> solver(const Kinematics<T>& kin) {
@@ -415,9 +392,7 @@ struct URFamily {
   template <typename T, typename P>
   static std::array<lanes::Pack<T, P>, 3> measures(const Kinematics<T>& nominal,
                                                    const lanes::Joints<T, P>& q, T size) {
-    const ArmMeasures<T, P> m = arm_measures(nominal, q, wrist_axis, elbow_axis);
-    // The shoulder's distance over the arm's size, so the check's band is scale-free too.
-    return {m.wrist, m.elbow, m.shoulder * (T(1) / size)};
+    return arm_measures(nominal, q, wrist_axis, elbow_axis).relative(size);
   }
   static constexpr int measure_count = 3;
   static constexpr int wrist_axis = 1, elbow_axis = 1;  // axis 2 for 3 and 4 (arm_measures)
