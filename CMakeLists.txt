@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(geoik VERSION 0.2.0 DESCRIPTION "Closed-form robot inverse kinematics (IK-Geo)"
+project(geoik VERSION 0.3.0 DESCRIPTION "Closed-form robot inverse kinematics (IK-Geo)"
         LANGUAGES CXX)
 
 string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" GEOIK_TOP_LEVEL)

@@ -13,13 +13,13 @@ from .arm import CalibratedURRobot, IKRefined, Robot, URRobot, ur_ik
 from .presets import PresetInfo, nominal_dh, perturbed_dh, preset_info, robot, robots, ur_dh
 from .ros_kinematics import load_calibration, ros_kinematics
 from .results import IKAll, IKChoice, IKSolution, IKSolutions
-from .subproblems import sp1, sp2, sp3, sp4
+from .subproblems import sp1, sp2, sp3, sp4, sp5, sp6
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"
 
 __all__ = ["CalibratedURRobot", "FAMILIES", "IKAll", "IKChoice", "IKRefined", "IKSolution",
            "IKSolutions", "Kinematics", "PresetInfo", "Robot", "URRobot", "axis_pairs",
            "classify", "dh_to_kin", "family", "fwdkin", "load_calibration", "nominal_dh",
            "paths", "perturbed_dh", "pose_from_rotvec", "pose_to_rotvec", "preset_info",
            "robot", "robots",
-           "ros_kinematics", "rot", "sp1", "sp2", "sp3", "sp4", "ur_dh", "ur_ik"]
+           "ros_kinematics", "rot", "sp1", "sp2", "sp3", "sp4", "sp5", "sp6", "ur_dh", "ur_ik"]
