@@ -5,13 +5,15 @@
 
 #include <tuple>
 
+#include "geoik/families/spherical.hpp"
 #include "geoik/families/spherical_two_intersecting.hpp"
 #include "geoik/families/spherical_two_parallel.hpp"
 #include "geoik/families/ur.hpp"
 
 namespace geoik {
 
-using Families = std::tuple<URFamily, SphericalTwoParallelFamily, SphericalTwoIntersectingFamily>;
+using Families = std::tuple<URFamily, SphericalTwoParallelFamily, SphericalTwoIntersectingFamily,
+                            SphericalFamily>;
 
 /// Calls f(Family{}) for every registered family, in registry order.
 template <typename F> void for_each_family(F&& f) {
