@@ -35,9 +35,12 @@ namespace geoik {
 /// up to 4 triples sorted by q1 (then q2, q3); then the wrist (spherical::Wrist) from R_36 =
 /// R_03^T R_06, 2 roots of q5 each.
 /// Output: always 8 rows, row 2*k + b5 taking SP5 root k (in its sorted order) and wrist root
-/// b5. Rows past the number of SP5 roots hold no solution: NaN, flagged is_ls. Where SP5 has
-/// no exact root (the centre out of reach) its one least-squares triple fills all four k, so
-/// every row is finite and flagged. A pose whose centre is more than 1e6 arm sizes away is
+/// b5. Rows past SP5's n roots hold no further solution: k >= n repeats root k mod n (its two
+/// wrist rows), flagged is_ls, so that the unflagged rows are the distinct solutions and
+/// every row is still a joint vector (Robot.fk takes all rows). Where SP5 has no exact root
+/// (the centre out of reach) its one least-squares triple fills all four k, every row
+/// flagged. A centre on which SP5 is ill-posed (on axis 1: every q1 places it) gets NaN rows,
+/// flagged. A pose whose centre is more than 1e6 arm sizes away is
 /// pulled in along its direction and flagged. Angles in [-pi, pi].
 /// Why scalar code inside the lanes: SP5's quartic, its root polishing and its least-squares
 /// grid search branch per pose, so each lane's centre is taken out of the packet, solved by
@@ -78,7 +81,7 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
     positions<P>(X6.p, pos);
     const lanes::V3<T, P> v06 = X6.times(h6_), u06 = X6.times(wrist_.x6());
     std::array<Pk, 24> y, x, a;  // q5 [0, 8), q4 [8, 16), q6 [16, 24), by row
-    Pk q123[8][3];
+    Pk q123[8][3], none[8];
     for (int k = 0; k < 4; ++k) {
       std::array<int, L> ks;
       ks.fill(k);
@@ -89,12 +92,13 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
         const int i = 2 * k + b5;
         wrist_lanes(v, u, q5.r[b5], y, x, i);
         for (int j = 0; j < 3; ++j) q123[i][j] = arm.q[j];
+        none[i] = arm.none;
         out.ls[i] = arm.ls | q5.ls | X6.far;
       }
     }
     lanes::atan2_lanes(y, x, a);
     for (int i = 0; i < 8; ++i)
-      assemble(q123[i][0], q123[i][1], q123[i][2], a[8 + i], a[i], a[16 + i], out.q[i]);
+      assemble(q123[i][0], q123[i][1], q123[i][2], a[8 + i], a[i], a[16 + i], none[i], out.q[i]);
   }
 
   /// One solution per lane: lane l's branch is branch[l] in [0, 8).
@@ -120,7 +124,7 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
     wrist_lanes(v, u, c5, y, x, 0);
     lanes::atan2_lanes(y, x, a);
     out.ls[0] = arm.ls | q5.ls | X6.far;
-    assemble(arm.q[0], arm.q[1], arm.q[2], a[1], a[0], a[2], out.q[0]);
+    assemble(arm.q[0], arm.q[1], arm.q[2], a[1], a[0], a[2], arm.none, out.q[0]);
   }
 
  private:
@@ -136,7 +140,7 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
   template <typename P> struct Arm {
     lanes::Pack<T, P> q[3];
     lanes::CS<T, P> c[3];
-    lanes::Pack<T, P> ls;
+    lanes::Pack<T, P> ls, none;  // none: no root at all (the row is NaN)
   };
 
   /// SP5 per lane on the centre p_06 (scalar, in double); a lane with the same centre bits
@@ -164,20 +168,22 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
     }
   }
 
-  /// Root ks[l] of lane l's SP5 answer: the least-squares triple for every k where it is the
-  /// only one, NaN and flagged where the lane has no root k.
+  /// Root ks[l] of lane l's SP5 answer; past its n roots, root ks[l] mod n, flagged (the
+  /// least-squares triple for every k where it is the only one); NaN and flagged where the
+  /// lane has none at all (a non-finite or ill-posed centre).
   template <typename P>
   Arm<P> arm_lanes(const std::array<Position, lanes::Pack<T, P>::size>& pos,
                    const std::array<int, lanes::Pack<T, P>::size>& ks) const {
     using Pk = lanes::Pack<T, P>;
     constexpr int L = Pk::size;
-    alignas(64) std::array<T, L> q[3], c[3], s[3], ls;
+    alignas(64) std::array<T, L> q[3], c[3], s[3], ls, none;
     const T nan = std::numeric_limits<T>::quiet_NaN();
     for (int l = 0; l < L; ++l) {
       const Position& p = pos[l];
-      const int k = p.ls ? 0 : ks[l];
-      const bool have = k < p.n;
-      ls[l] = lanes::mask_of<T>(p.ls || !have);
+      const bool have = p.n > 0;
+      const int k = have ? ks[l] % p.n : 0;
+      ls[l] = lanes::mask_of<T>(p.ls || ks[l] >= p.n);
+      none[l] = lanes::mask_of<T>(!have);
       for (int j = 0; j < 3; ++j) {
         const double t = have ? p.q[k][j] : std::numeric_limits<double>::quiet_NaN();
         q[j][l] = have ? T(t) : nan;
@@ -188,7 +194,7 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
     Arm<P> a;
     for (int j = 0; j < 3; ++j)
       a.q[j] = Pk::load(q[j].data()), a.c[j] = {Pk::load(c[j].data()), Pk::load(s[j].data())};
-    a.ls = Pk::load(ls.data());
+    a.ls = Pk::load(ls.data()), a.none = Pk::load(none.data());
     return a;
   }
 
@@ -213,10 +219,14 @@ class SphericalSolver : public lanes::PoseCalls<SphericalSolver<T>, T, 8, 6> {
   template <typename P>
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q2, lanes::Pack<T, P> q3,
                 lanes::Pack<T, P> q4, lanes::Pack<T, P> q5, lanes::Pack<T, P> q6,
-                lanes::Pack<T, P> (&q)[6]) const {
+                lanes::Pack<T, P> none, lanes::Pack<T, P> (&q)[6]) const {
     q[0] = q1, q[1] = q2, q[2] = q3, q[3] = q4, q[4] = q5, q[5] = q6;
-    for (int j = 0; j < 6; ++j)
+    // A row without a root is NaN throughout (the wrist's singular path would give q4 = 0).
+    const lanes::Pack<T, P> nan = lanes::Pack<T, P>::all(std::numeric_limits<T>::quiet_NaN());
+    for (int j = 0; j < 6; ++j) {
       if (sign_[j] < T(0)) q[j] = -q[j];
+      q[j] = lanes::select(none, nan, q[j]);
+    }
   }
 
   Kinematics<T> kin_;
