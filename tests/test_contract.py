@@ -26,6 +26,7 @@ import geoik
 from geoik.metrics import rotation_angle, wrapped
 from helpers import perturbed_kin
 
+import test_spherical_general as spherical_general
 import test_spherical_intersecting as spherical_intersecting
 
 URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
@@ -48,6 +49,7 @@ def _arms():
     # spherical_two_intersecting: no bundled arm has axes 2 and 3 apart, so a tilted IRB 120
     # and its calibrated copy (tests/test_spherical_intersecting.py).
     arms += spherical_intersecting.arms()
+    arms += spherical_general.arms()  # spherical: a KR 6 with axis 3 tilted, axis 2 offset
     return arms
 
 

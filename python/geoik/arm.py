@@ -32,7 +32,8 @@ FOLD_NUDGE = 0.04       # rad between the starts of two branches that a fold mer
 # The Python side of a family, where it has one: measures, names, seed searches.
 _HOOKS = {"ur": ur_family,
           "spherical_two_parallel": spherical_family.Hooks("spherical_two_parallel"),
-          "spherical_two_intersecting": spherical_family.Hooks("spherical_two_intersecting")}
+          "spherical_two_intersecting": spherical_family.Hooks("spherical_two_intersecting"),
+          "spherical": spherical_family.PositionHooks("spherical")}
 _new_tuple = tuple.__new__
 _UNIT_WEIGHTS = np.ones(6)
 

@@ -126,3 +126,42 @@ def _orientation_error(robot, q, R):
     """max |R_0T(q) - R| per row of q (K, 6) on the nominal model."""
     R_q, _ = fwdkin(robot.nominal, q)
     return np.abs(R_q - R).max(axis=(-1, -2))
+
+
+def position_measure(kin, q):
+    """The "spherical" family's one position singularity, signed, of q (N, 6) on kin in its
+    form (joint origin 4 at the wrist centre): det [h1 x (c - o1), h2 x (c - o2), h3 x (c - o3)]
+    over the product of the columns' lengths, c the wrist centre and h_i, o_i axis i and its
+    origin at q. Zero where the centre's Jacobian in q1, q2, q3 is singular (two Subproblem 5
+    roots meet), changing sign across it; scale-free."""
+    q = np.asarray(q, dtype=float)
+    H, P = kin.H, kin.P
+    R = np.broadcast_to(np.eye(3), (len(q), 3, 3))
+    o = P[:, 0] + np.zeros((len(q), 3))
+    axes, origins = [], []
+    for j in range(3):
+        axes.append(R @ H[:, j])
+        origins.append(o)
+        R = R @ rot_stack(H[:, j], q[:, j])
+        o = o + R @ P[:, j + 1]
+    cols = np.stack([np.cross(h, o - oi) for h, oi in zip(axes, origins)], axis=-1)
+    scale = np.prod(np.linalg.norm(cols, axis=1), axis=-1)
+    return np.linalg.det(cols) / np.maximum(scale, np.finfo(float).tiny)
+
+
+class PositionHooks(Hooks):
+    """The hooks of the "spherical" family (a spherical wrist on a general positioning arm,
+    positioned by Subproblem 5). Its arm has one position singularity, not a shoulder and an
+    elbow apart: measures gives (wrist, position, position), the position measure standing in
+    both the elbow's and the shoulder's place (Robot.singularities reports it under both).
+    Its branches are Subproblem 5 roots ordered by q1, no named sides: configuration raises
+    ValueError."""
+
+    def measures(self, kin, q):
+        """(wrist, position, position) signed measures of q (N, 6) on kin in the form."""
+        position = position_measure(kin, q)
+        return arm_measures.measures(self.family, kin, q)[0], position, position
+
+    def configuration(self, kin, q):
+        raise ValueError("configuration is not defined for the 'spherical' family: its "
+                         "branches are Subproblem 5 roots ordered by q1, not named sides")
