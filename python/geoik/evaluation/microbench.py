@@ -10,7 +10,8 @@ from pathlib import Path
 DEFAULT_PATHS = ("build/bench/bench/geoik_bench",)
 
 # What each benchmark of bench/bench.cpp times, per item (its template argument aside). Each
-# cycles through 1024 precomputed random UR5e problems; no Python involved.
+# cycles through 1024 precomputed random problems (the UR5e's; the spherical ones the same
+# joint vectors on the KUKA KR 6 R900); no Python involved.
 MEASURES = {
     "BM_sp1": "sp1, one subproblem",
     "BM_sp3": "sp3, one subproblem",
@@ -26,6 +27,9 @@ MEASURES = {
                              "one branch; per pose",
     "BM_ur_ik_calibrated": "NearFamilySolver<URFamily, double>, one pose of a calibrated UR5e, "
                            "all 8 refined to 1e-12 of its size",
+    "BM_spherical_ik": "SphericalTwoParallelSolver::solve, one KUKA KR 6 pose, all 8 solutions",
+    "BM_spherical_ik_stack": "SphericalTwoParallelSolver::solve(n, ...) (SIMD) on a stack of "
+                             "1024 KUKA KR 6 poses, all 8 solutions; per pose",
 }
 
 
