@@ -161,3 +161,20 @@ def test_beyond_reach_by_a_known_gap(robot):
     _, p_ik = robot.fk(sol.q)
     miss = np.where(mine, np.linalg.norm(p_ik - (p + gap * out)[:, None], axis=-1), np.inf).min(-1)
     np.testing.assert_allclose(miss, gap, rtol=1e-9)
+
+
+@pytest.mark.parametrize("name, q_deg", [
+    ("kuka_kr6_r900", [0, -90, 90, 0, 30, 0]),   # KUKA's zero has the upper arm forward
+    ("fanuc_lrmate200id", [0, 0, 0, 0, 30, 0]),  # FANUC's zero: upper arm up, forearm forward
+    ("abb_irb120", [0, 0, 0, 0, 30, 0]),
+    ("yaskawa_gp8", [0, 0, 0, 0, 30, 0]),
+])
+def test_the_working_posture_is_front_elbow_up_no_flip(name, q_deg):
+    """Each maker's usual working posture (upper arm up, forearm reaching forward, wrist bent
+    by +30 deg) has the names its users give it, and the 8 solutions of its pose have 8
+    different names."""
+    robot = geoik.robot(name)
+    q = np.deg2rad(q_deg)
+    assert robot.configuration(q) == "shoulder front, elbow up, wrist no flip"
+    sol = robot.ik(*robot.fk(q))
+    assert len(set(robot.configuration(sol.q))) == 8
