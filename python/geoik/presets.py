@@ -1,4 +1,4 @@
-"""The presets: the Universal Robots arms from UR's nominal DH, and 26 makers' arms from the
+"""The presets: the Universal Robots arms from UR's nominal DH, and 40 makers' arms from the
 URDF chains packaged in geoik/data/urdf (SOURCES.md there says where each comes from), as
 Robot; UR's DH, nominal and as a factory calibration leaves it; and what each preset is
 (preset_info: maker, family, exact or near, source, joints)."""
@@ -34,6 +34,11 @@ URDF_MAKERS = {
     "dobot_cr5": "Dobot", "dobot_nova5": "Dobot", "unitree_z1": "Unitree",
     "techman_tm5_900": "Techman Robot", "jaka_zu7": "JAKA", "elite_ec66": "Elite Robots",
     "aubo_i5": "AUBO", "doosan_m0609": "Doosan Robotics",
+    "fanuc_crx5ia": "FANUC", "fanuc_crx10ia": "FANUC", "fanuc_crx10ia_l": "FANUC",
+    "fanuc_crx20ia_l": "FANUC", "fanuc_crx30ia": "FANUC", "yaskawa_hc10": "Yaskawa",
+    "ufactory_xarm6": "UFACTORY", "kinova_gen3_lite": "Kinova", "kinova_jaco2": "Kinova",
+    "doosan_m1013": "Doosan Robotics", "abb_crb15000": "ABB", "rokae_xmate_cr7": "Rokae",
+    "rokae_xmate_sr3": "Rokae", "agilex_piper": "AgileX Robotics",
     # 7-joint arms (data/urdf7)
     "kuka_iiwa7": "KUKA", "kuka_iiwa14": "KUKA", "franka_panda": "Franka Robotics",
     "franka_fr3": "Franka Robotics", "kinova_gen3": "Kinova", "ufactory_xarm7": "UFACTORY",
