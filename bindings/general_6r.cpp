@@ -16,13 +16,15 @@ namespace py = pybind11;
 using namespace geoik;
 using geoik_bindings::Array;
 using geoik_bindings::kinematics;
+using geoik_bindings::parallel_chunks;
 using geoik_bindings::require_shape;
 using geoik_bindings::RowMat;
 using geoik_bindings::vec3;
 
 PYBIND11_MODULE(_general_6r, m) {
   m.doc() = "geoik's general 6R solver (use geoik.general_6r_ik, which validates inputs).";
-  // ik(R, p) -> (Q (n, 6), residual (n,), reversed, degenerate, cond); ik_stack(R (N, 3, 3),
+  // ik(R, p) -> (Q (n, 6), residual (n,), reversed, degenerate, cond, formulation,
+  // least_squares); ik_stack(R (N, 3, 3),
   // p (N, 3)) -> (Q (N, 16, 6) NaN past each count, count (N,), degenerate (N,)).
   py::class_<General6R<double>>(m, "General6R")
       .def(py::init([](const Array& H, const Array& P, const Array& R_6T) {
@@ -42,7 +44,8 @@ PYBIND11_MODULE(_general_6r, m) {
           Eigen::Map<Vec6d>(Q.mutable_data() + 6 * i) = s.q[i];
           residual.mutable_data()[i] = s.residual[i];
         }
-        return py::make_tuple(Q, residual, s.reversed, s.degenerate, s.cond);
+        return py::make_tuple(Q, residual, s.reversed, s.degenerate, s.cond, s.formulation,
+                              s.least_squares);
       }, py::arg("R"), py::arg("p"))
       .def("ik_stack", [](const General6R<double>& solver, const Array& R, const Array& p) {
         require_shape(R, {-1, 3, 3}, "R");
@@ -69,5 +72,52 @@ PYBIND11_MODULE(_general_6r, m) {
         }
         return py::make_tuple(Q, count, degenerate);
       }, py::arg("R"), py::arg("p"))
-      .def_property_readonly("size", &General6R<double>::size);
+      // Robot's stack call for an arm no family covers: robot_ik(R (N, 3, 3), p (N, 3), valid
+      // (N,) bool or None, threads) -> Q (N, 16, 6), is_ls (N, 16): each pose's solutions
+      // sorted, then NaN rows, flagged; where none reaches the pose, the least-squares one,
+      // flagged, first. Poses not valid (or not finite) get NaN rows.
+      .def("robot_ik", [](const General6R<double>& solver, const Array& R, const Array& p,
+                          const py::object& valid, int threads) {
+        require_shape(R, {-1, 3, 3}, "R");
+        require_shape(p, {-1, 3}, "p");
+        const py::ssize_t n = R.shape(0);
+        if (p.shape(0) != n) throw py::value_error("_general_6r: R and p differ in length");
+        if (threads < 1) throw py::value_error("_general_6r: threads must be at least 1");
+        py::array_t<bool, py::array::c_style | py::array::forcecast> mask;
+        if (!valid.is_none()) {
+          mask = valid.cast<py::array_t<bool, py::array::c_style | py::array::forcecast>>();
+          if (mask.ndim() != 1 || mask.shape(0) != n)
+            throw py::value_error("_general_6r: valid must have shape (N,)");
+        }
+        const bool* ok = valid.is_none() ? nullptr : mask.data();
+        Array Q({n, py::ssize_t(16), py::ssize_t(6)});
+        py::array_t<bool> is_ls({n, py::ssize_t(16)});
+        const double *R_in = R.data(), *p_in = p.data();
+        double* q_out = Q.mutable_data();
+        bool* ls_out = is_ls.mutable_data();
+        const auto solve_range = [&](py::ssize_t begin, py::ssize_t end) {
+          for (py::ssize_t k = begin; k < end; ++k) {
+            const Mat3d R_0T = Eigen::Map<const RowMat<3, 3>>(R_in + 9 * k);
+            const Vec3d p_0T(p_in + 3 * k);
+            General6RSolutions<double> s;
+            if ((!ok || ok[k]) && R_0T.allFinite() && p_0T.allFinite())
+              s = solver.solve(R_0T, p_0T);
+            for (int i = 0; i < 16; ++i) {
+              Eigen::Map<Vec6d>(q_out + 96 * k + 6 * i) =
+                  i < s.count ? s.q[i] : Vec6d::Constant(std::nan(""));
+              ls_out[16 * k + i] = i >= s.count || s.least_squares;
+            }
+          }
+        };
+        {
+          py::gil_scoped_release release;
+          parallel_chunks(n, threads, 4, 1, solve_range);  // ~70 us a pose
+        }
+        return py::make_tuple(Q, is_ls);
+      }, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(), py::arg("threads") = 1)
+      .def_property_readonly("size", &General6R<double>::size)
+      .def_property_readonly("order", [](const General6R<double>& solver) {
+        const auto& o = solver.order();
+        return py::make_tuple(o[0], o[1], o[2], o[3]);
+      });
 }

@@ -28,6 +28,7 @@ void bind_reach(py::module_& m);  // reach.cpp: geoik.reach's kernels
 namespace {
 
 using geoik_bindings::Array;
+using geoik_bindings::parallel_chunks;
 using geoik_bindings::kinematics;
 using geoik_bindings::kinematics_n;
 using geoik_bindings::require_shape;
@@ -80,20 +81,6 @@ template <typename Fn> void with_family(const std::string& name, Fn&& f) {
 double orthonormality_error(const Mat3d& M) {
   if (!M.allFinite()) return std::nan("");
   return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
-}
-
-/// Runs solve_range(begin, end) over [0, n) on up to `threads` threads, each with at least
-/// min_chunk items and every chunk but the last starting on a multiple of align. A thread
-/// costs tens of microseconds to start, so small jobs stay on the caller's thread.
-template <typename F>
-void parallel_chunks(py::ssize_t n, int threads, py::ssize_t min_chunk, py::ssize_t align,
-                     const F& solve_range) {
-  const py::ssize_t k = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n / min_chunk));
-  const auto cut = [&](py::ssize_t t) { return t == k ? n : n * t / k / align * align; };
-  std::vector<std::thread> pool;
-  for (py::ssize_t t = 1; t < k; ++t) pool.emplace_back(solve_range, cut(t), cut(t + 1));
-  solve_range(0, cut(1));
-  for (auto& th : pool) th.join();
 }
 
 /// A one-pose argument of the fast paths: R a float64 (3, 3) array and p a float64 (3,)

@@ -2,6 +2,8 @@
 the exact model by pose correction, then Levenberg-Marquardt; and every real-arms feature
 (limits, nearest, paths, frames, branches, invalid poses, threads) on such an arm."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -94,12 +96,17 @@ def test_tool_on_a_calibrated_arm():
     check_round_trip(tcp, 300, 65, 0.99)
 
 
-def test_an_arm_far_from_ur_structure_is_refused():
+def test_an_arm_far_from_ur_structure_is_solved_as_a_general_6r():
     alpha = ALPHA.copy()
     alpha[1] = np.deg2rad(10)
-    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*ur: no "
-                                         r"\(largest gap: axes 2 and 3 parallel, 0.175 rad\)"):
-        geoik.Robot.from_dh(alpha, A, D)
+    robot = geoik.Robot.from_dh(alpha, A, D)
+    assert robot.family.name == "general_6r" and robot.max_solutions == 16
+    assert re.search(r"ur: no \(largest gap: axes 2 and 3 parallel, 0.175 rad\)",
+                     str(robot.classification))
+    q = random_q(np.random.default_rng(66), 20)
+    sol = robot.ik(*robot.fk(q))
+    d = np.abs(wrapped(sol.q - q[:, None])).max(-1)
+    assert np.where(np.isnan(d) | sol.is_ls, np.inf, d).min(-1).max() < 1e-9
 
 
 def test_singular_sets_converge_or_are_flagged():

@@ -30,6 +30,7 @@ import test_spherical_general as spherical_general
 import test_spherical_intersecting as spherical_intersecting
 
 URDF_DIR = os.path.join(os.path.dirname(geoik.__file__), "data", "urdf")
+GENERAL_6R_ARMS = ("fanuc_crx10ia", "kinova_jaco2", "ufactory_xarm6", "yaskawa_hc10")
 
 
 def _arms():
@@ -37,10 +38,12 @@ def _arms():
     per family (a preset's DH perturbed as factories leave it, where the family has DH)."""
     arms = [(name, geoik.robot(name)) for name in ("ur3", "ur5e", "ur30")]
     for path in sorted(glob.glob(os.path.join(URDF_DIR, "*.urdf"))):
-        try:
-            arms.append((os.path.basename(path)[:-5], geoik.Robot.from_urdf(path)))
-        except ValueError:
-            pass  # no family for it yet: the industrial-arms and every-6R issues
+        name = os.path.basename(path)[:-5]
+        robot = geoik.Robot.from_urdf(path)
+        # The arms no family fits, solved by the general 6R method: one of each structure
+        # (CRX: pairs meeting at both ends; JACO 2: 60-degree wrist; xArm 6 and HC10).
+        if robot.family.name != "general_6r" or name in GENERAL_6R_ARMS:
+            arms.append((name, robot))
     arms.append(("ur10e calibrated",
                  geoik.Robot.from_dh(*geoik.perturbed_dh("ur10e", np.random.default_rng(3)))))
     kuka = geoik.Robot.from_urdf(os.path.join(URDF_DIR, "kuka_kr6_r900.urdf")).kin
@@ -70,6 +73,16 @@ def joints_within_limits(robot, rng, n):
     return rng.uniform(lo, hi, size=(n, robot.dof))
 
 
+def filled_rows_then_nan(robot, Q):
+    """The families fill every row; the general 6R method its count of rows (at least one:
+    a least-squares row where nothing reaches the pose), the rest NaN."""
+    rows = np.isfinite(Q).all(-1)
+    if robot.family.name != "general_6r":
+        return rows.all()
+    return rows[..., 0].all() and np.isnan(Q[~rows]).all() and \
+        (np.diff(rows.astype(int), axis=-1) <= 0).all()
+
+
 def same_bits(a, b):
     """Equal, NaN where NaN: the arrays' bytes are the same."""
     return a.shape == b.shape and a.tobytes() == b.tobytes()
@@ -81,16 +94,17 @@ def test_round_trip(label, robot):
     R, p = robot.fk(q)
     sol = robot.ik(R, p)
     assert sol.q.shape == (1000, robot.max_solutions, robot.dof)
-    R_ik, p_ik = robot.fk(sol.q)
     exact = ~sol.is_ls
-    assert np.isfinite(sol.q[exact]).all()
+    assert np.isfinite(sol.q[exact]).all() and filled_rows_then_nan(robot, sol.q)
+    R_ik, p_ik = robot.fk(np.nan_to_num(sol.q))
     assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * robot.size
     assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1e-12
     # Next to the wrist singularity the orientation pins q4 and q6 only to the rounding of
     # what reaches the wrist (1e-12 rad through the arm) over |sin q5|: the generating q's own
     # such band on those two joints (a denso_vs060 q with q5 = 9.5e-6 rad and the elbow 3e-4
     # from its fold came back 1.1e-7 rad off in q4 and q6, its pose to 1e-15).
-    wrist = np.abs(robot.singular_measures(q)[0])
+    measures = robot.singular_measures(q)  # () for the general 6R method: no named wrist
+    wrist = np.abs(measures[0]) if measures else np.full(len(q), np.inf)
     wrist_joints = np.isin(np.arange(robot.dof), (3, 5))
     tol = 1e-7 + np.outer(1e-12 / np.maximum(wrist, 1e-300), wrist_joints)
     found = (np.where(exact[..., None], np.abs(wrapped(sol.q - q[:, None])), np.inf) <= tol[:, None]).all(-1).any(-1)
@@ -108,7 +122,7 @@ def test_least_squares_rows_beyond_reach(label, robot):
     base = robot.kin.P[:, 0]
     far = base + 3 * robot.size * (p - base) / np.linalg.norm(p - base, axis=1)[:, None]
     sol = robot.ik(R, far)
-    assert sol.is_ls.all() and np.isfinite(sol.q).all()
+    assert sol.is_ls.all() and filled_rows_then_nan(robot, sol.q)
     # A least-squares answer reaches out toward the pose: its best row misses the target by
     # no more than the nearest of 1000 random configurations does, plus twice the lever
     # after joint 4 (the pose's orientation fixes where that part points; the random ones
@@ -119,8 +133,9 @@ def test_least_squares_rows_beyond_reach(label, robot):
     _, p_any = robot.fk(joints_within_limits(robot, np.random.default_rng(1), 1000))
     best_any = np.linalg.norm(p_any[None] - far[:, None], axis=-1).min(-1)
     lever = np.linalg.norm(robot.kin.P[:, 4:], axis=0).sum()
-    _, p_ik = robot.fk(sol.q)
-    miss = np.linalg.norm(p_ik - far[:, None], axis=-1).min(-1)
+    _, p_ik = robot.fk(np.nan_to_num(sol.q))
+    miss = np.where(np.isnan(sol.q[..., 0]), np.inf,
+                    np.linalg.norm(p_ik - far[:, None], axis=-1)).min(-1)
     assert (miss <= best_any + 2 * lever + 0.05 * robot.size).all(), (miss - best_any).max()
 
 
@@ -147,7 +162,9 @@ def test_one_pose_stacks_and_tails_give_the_same_bits(label, robot):
 
 @pytest.mark.parametrize("label, robot", ARMS, ids=IDS)
 def test_threads_give_the_same_bits(label, robot):
-    n = 13000 if robot.exact else 200  # an exact stack of n poses splits into n // 4096 parts
+    # an exact stack of n poses splits into n // 4096 parts; near (~5 us a pose) and general
+    # 6R (~100 us) ones into parts of 16 and 4
+    n = 13000 if robot.exact and robot.family.name != "general_6r" else 200
     R, p = robot.fk(joints_within_limits(robot, np.random.default_rng(4), n))
     base = robot.ik(R, p, threads=1)
     for threads in (2, 3):
@@ -155,8 +172,10 @@ def test_threads_give_the_same_bits(label, robot):
         assert same_bits(other.q, base.q) and same_bits(other.is_ls, base.is_ls), threads
 
 
-@pytest.mark.parametrize("label, robot", [a for a in ARMS if a[1].exact],
-                         ids=[i for i, a in zip(IDS, ARMS) if a[1].exact])
+BRANCHED = [(i, a) for i, a in zip(IDS, ARMS) if a[1].exact and a[1].family.name != "general_6r"]
+
+
+@pytest.mark.parametrize("label, robot", [a for _, a in BRANCHED], ids=[i for i, _ in BRANCHED])
 def test_one_branch_is_that_branch_of_all(label, robot):
     R, p = robot.fk(joints_within_limits(robot, np.random.default_rng(5), 40))
     every = robot.ik(R, p)
@@ -182,6 +201,9 @@ def test_bad_input(label, robot):
         robot.ik(R, holed)
     with pytest.raises(ValueError, match=r"`branch` must be an integer in \[0, "):
         robot.ik(R, p, branch=robot.max_solutions)
+    if robot.family.name == "general_6r":  # its rows are solutions, not branches
+        with pytest.raises(ValueError, match="rows are its solutions sorted by angle"):
+            robot.ik(R, p, branch=0)
     out = robot.ik(bent, holed, on_invalid="nan")
     bad = np.isin(np.arange(10), [2, 4])
     assert np.isnan(out.q[bad]).all() and out.is_ls[bad].all() and (out.valid == ~bad).all()

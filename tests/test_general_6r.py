@@ -294,11 +294,66 @@ def test_compiled_sixteen_and_stack():
         assert np.all(np.isnan(st.q[k, st.count[k]:]))
 
 
-def test_compiled_flags_degenerate_arms():
+def test_compiled_solves_a_ur_arm_by_closing_the_loop_the_other_way():
+    """A UR arm's pairs (1, 2) and (5, 6) both meet, so the chain as given and from the tool
+    back both make the pencil singular (the NumPy reference flags it degenerate, above); the
+    loop closed the other way, joints (6, 1, ..., 5), has the pose-set pair (6, 1) first and
+    is not. Every solution of the UR closed form is found, and nothing else."""
     import geoik
     kin = ref.ur_kin(0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996)
-    R, p = ref.fwdkin(kin, np.array([0.3, -1.0, 1.2, 0.4, 0.9, -0.2]))
-    assert geoik.general_6r_ik(geoik_kin(kin), R, p).degenerate
+    robot = geoik.Robot(geoik_kin(kin))
+    solver = geoik.General6RSolver(geoik_kin(kin))
+    for q in np.random.default_rng(13).uniform(-np.pi, np.pi, (100, 6)):
+        R, p = ref.fwdkin(kin, q)
+        s = solver.ik(R, p)
+        closed = robot.ik(R, p)
+        ur = closed.q[~closed.is_ls]
+        distinct = [x for i, x in enumerate(ur) if not contains(ur[:i], x, 1e-7)]
+        assert not s.degenerate and s.formulation == "loop"
+        assert s.count == len(distinct) and all(contains(s.q, x, 1e-9) for x in distinct)
+        check_solutions(kin, R, p, s.q)
+
+
+def test_compiled_solves_the_crx_whose_pairs_meet_at_both_ends():
+    """The FANUC CRX-10iA (axes 1-2, 4-5 and 5-6 meet, 2-3 parallel): no family, both plain
+    formulations singular; the loop formulation finds every generating q, and as many
+    solutions as multistart Newton finds (2000 starts)."""
+    import geoik
+    kin = geoik.robot("fanuc_crx10ia").kin
+    ref_kin = ref.Kinematics(kin.H, kin.P, kin.R_6T)
+    solver = geoik.General6RSolver(kin)
+    rng = np.random.default_rng(14)
+    for k, q in enumerate(rng.uniform(-np.pi, np.pi, (60, 6))):
+        R, p = geoik.fwdkin(kin, q)
+        s = solver.ik(R, p)
+        assert not s.degenerate and contains(s.q, q, 1e-9)
+        check_solutions(ref_kin, R, p, s.q)
+        if k < 3:
+            assert s.count == len(multistart(ref_kin, R, p, n_seeds=2000))
+
+
+def test_compiled_least_squares_beyond_reach():
+    """A pose past the reach has no solution: one least-squares row whose residual is its
+    own pose error, no worse than the best that Levenberg-Marquardt reaches from 200 random
+    starts; within reach again, solutions."""
+    import geoik
+    from geoik.metrics import rotation_angle
+    robot = geoik.robot("fanuc_crx10ia")
+    solver = geoik.General6RSolver(robot.kin)
+    R, p = robot.fk(np.array([0.3, 0.2, -0.4, 0.5, 0.6, 0.1]))
+    far = 1.3 * p / np.linalg.norm(p) * robot.size
+    error = lambda q: np.maximum(np.linalg.norm(robot.fk(q)[1] - far, axis=-1) / robot.size,
+                                 rotation_angle(robot.fk(q)[0], R))
+    s = solver.ik(R, far)
+    assert s.least_squares and s.count == 0 and len(s.q) == 1 and s.residual[0] > 1e-2
+    assert np.isclose(error(s.q[0]), s.residual[0], rtol=1e-9)
+    starts = np.random.default_rng(15).uniform(-np.pi, np.pi, (200, 6))
+    q_lm, _ = robot.refine_from(np.broadcast_to(R, (200, 3, 3)), np.broadcast_to(far, (200, 3)),
+                                starts)
+    assert s.residual[0] <= 1.001 * error(q_lm).min()
+    sol = robot.ik(R, far)  # Robot's row: the same answer, flagged
+    assert sol.is_ls.all() and np.allclose(sol.q[0], s.q[0]) and np.isnan(sol.q[1:]).all()
+    assert not solver.ik(R, p).least_squares
 
 
 def test_compiled_bad_input():
@@ -314,20 +369,18 @@ def test_compiled_bad_input():
         geoik.general_6r_ik(kin, np.eye(3), [0.0, np.nan, 0.0])
 
 
-def test_near_family_arm_is_flagged():
-    """The AUBO i5's URDF is 1e-5 rad off the UR family: the eigenproblem is ill-conditioned
-    there (cond 1e8 and up) and loses roots, so every answer says degenerate; what it holds is
-    still exact."""
+def test_near_family_arm_is_solved_whole():
+    """The AUBO i5's URDF is 1e-5 rad off the UR family: the plain formulations are
+    ill-conditioned there (cond 1e8 and up) and lose roots; the loop formulation is not
+    (cond ~1e2) and finds every generating q, each solution exact."""
     import os
     import geoik
     from geoik.urdf import load_chain
     c = load_chain(os.path.join(os.path.dirname(geoik.__file__), "data", "urdf", "aubo_i5.urdf"))
     kin = geoik.Kinematics(c.H, c.P, c.R_nT)
     solver = geoik.General6RSolver(kin)
-    found = 0
     for q in np.random.default_rng(12).uniform(-np.pi, np.pi, (100, 6)):
         R, p = geoik.fwdkin(kin, q)
         s = solver.ik(R, p)
-        assert s.degenerate and s.cond > 1e7 and np.all(s.residual <= 1e-12)
-        found += contains(s.q, q)
-    assert found < 100  # roots are lost: the flag is needed
+        assert not s.degenerate and s.cond < 1e7 and np.all(s.residual <= 1e-12)
+        assert contains(s.q, q, 1e-9)

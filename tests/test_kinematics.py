@@ -1,5 +1,7 @@
 """Kinematic models: the seed's UR simulator poses, DH conversion, axis relations, UR form."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -198,6 +200,9 @@ def test_an_antiparallel_axis_is_a_joint_sign(joint):
      r"three_parallel: no \(largest gap: axes 2 and 5 not parallel"),
 ])
 def test_no_family_is_named(change, message):
-    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*" + message):
-        geoik.Robot(_changed(change))
+    """classify names each family's largest gap; Robot then solves the arm as a general 6R."""
+    kin = _changed(change)
+    found = geoik.classify(kin)
+    assert found.family is None and re.search(message, str(found))
+    assert geoik.Robot(kin).family.name == "general_6r"
 

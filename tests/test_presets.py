@@ -23,7 +23,11 @@ URDF = sorted([
     "kawasaki_rs007n", "staubli_rx160", "denso_vs060", "mitsubishi_rv4fr", "hyundai_hh020",
     "puma560", "kinova_j2s6s300", "trossen_viperx300s", "trossen_widowx250s", "dobot_cr5",
     "dobot_nova5", "unitree_z1", "techman_tm5_900", "jaka_zu7", "elite_ec66", "aubo_i5",
-    "doosan_m0609"])
+    "doosan_m0609",
+    # the non-Pieper cobots (issue 14): no closed-form family fits most of them
+    "fanuc_crx5ia", "fanuc_crx10ia", "fanuc_crx10ia_l", "fanuc_crx20ia_l", "fanuc_crx30ia",
+    "yaskawa_hc10", "ufactory_xarm6", "kinova_gen3_lite", "kinova_jaco2", "doosan_m1013",
+    "abb_crb15000", "rokae_xmate_cr7", "rokae_xmate_sr3", "agilex_piper"])
 UR_STYLE_EXACT = ["dobot_cr5", "dobot_nova5", "elite_ec66", "jaka_zu7", "techman_tm5_900",
                   "unitree_z1"]
 SPHERICAL = ("spherical_two_parallel", "spherical_two_intersecting")
@@ -89,17 +93,19 @@ def test_preset_info_family_is_the_classification():
                                                                      chain.tip_link)
         np.testing.assert_array_equal(info.limits, chain.limits)
         found = geoik.classify(Kinematics(chain.H, chain.P, chain.R_nT))
-        assert info.family == (found.family.name if found.family else None), name
-        if info.family is None:
-            assert info.exact is None and info.gap > geoik.families.NEAR_GAP
+        assert info.family == (found.family.name if found.family else "general_6r"), name
+        if found.family is None:  # solved by the general 6R method, on the exact arm
+            assert info.exact is True and info.gap > geoik.families.NEAR_GAP
         else:
             assert info.exact == found.exact
     for name in UR_STYLE_EXACT:
         assert (geoik.preset_info(name).family, geoik.preset_info(name).exact) == ("ur", True)
     assert (geoik.preset_info("aubo_i5").family, geoik.preset_info("aubo_i5").exact) == \
         ("ur", False)
-    for name in set(URDF) - set(UR_STYLE_EXACT) - {"aubo_i5"}:  # spherical wrists
-        assert geoik.preset_info(name).family in (None,) + SPHERICAL, name
+    for name in set(URDF) - set(UR_STYLE_EXACT) - {"aubo_i5"}:  # spherical wrists, or none
+        assert geoik.preset_info(name).family in ("general_6r",) + SPHERICAL, name
+    general = {n for n in URDF if geoik.preset_info(n).family == "general_6r"}
+    assert {n for n in URDF if n.startswith("fanuc_crx")} | {"kinova_jaco2", "yaskawa_hc10"} <= general
 
 
 def test_the_tip_is_tool0_or_the_last_link():
@@ -134,7 +140,7 @@ def test_every_preset_loads_and_round_trips(name):
 
 def test_bad_names_and_arguments():
     with pytest.raises(ValueError, match=r"unknown robot 'ur99'; the presets are ur3, .*, "
-                       r"abb_irb120, .*, yaskawa_gp8$"):
+                       r"abb_crb15000, .*, yaskawa_hc10$"):
         geoik.robot("ur99")
     with pytest.raises(ValueError, match="unknown robot"):
         geoik.preset_info("irb120")
@@ -152,10 +158,12 @@ def test_bad_names_and_arguments():
                                   geoik.robot("ur5e", base="ur").fk(q)[1])
 
 
-def test_a_preset_no_family_solves_says_so():
-    for name in [n for n in URDF if geoik.preset_info(n).family is None]:
-        with pytest.raises(ValueError, match=f"preset '{name}': no solver family fits"):
-            geoik.robot(name)
+def test_a_preset_no_family_fits_is_a_general_6r():
+    general = [n for n in URDF if geoik.preset_info(n).family == "general_6r"]
+    assert general  # the non-Pieper cobots (the FANUC CRX, Kinova's JACO 2, ...)
+    for name in general:
+        robot = geoik.robot(name)
+        assert robot.family.name == "general_6r" and robot.classification.family is None
 
 
 def test_evaluate_all_gives_a_row_per_preset():
@@ -247,7 +255,8 @@ def test_eaik_decomposes_the_exactly_structured_urdf_arms():
         chain = _Chain(name)
         try:
             peer = peers.EAIK(chain)
-        except LookupError:
-            assert name in ("aubo_i5", "doosan_m0609"), name  # near: not exactly structured
+        except LookupError:  # near (not exactly structured), or no family (general 6R)
+            assert name in ("aubo_i5", "doosan_m0609", "doosan_m1013", "agilex_piper") or \
+                geoik.preset_info(name).family == "general_6r", name
             continue
         assert peer.mapping_error(np.random.default_rng(10).uniform(-3, 3, (20, 6))) < 1e-12

@@ -137,7 +137,9 @@ def test_bad_frames_and_non_ur_files(tmp_path):
     alpha = ALPHA.copy()
     alpha[1] = np.deg2rad(10)
     bent = kinematics_file(tmp_path / "bent.yaml", alpha, A, D)
-    with pytest.raises(ValueError, match=r"no solver family fits this arm(.|\n)*axes 2 and 3 parallel"):
-        geoik.load_calibration(bent)
+    # no family fits it (axes 2 and 3 10 degrees apart): solved as a general 6R
+    robot = geoik.load_calibration(bent)
+    assert robot.family.name == "general_6r"
+    assert "axes 2 and 3 parallel" in str(robot.classification)
     with pytest.raises(FileNotFoundError):
         geoik.load_calibration(tmp_path / "missing.yaml")

@@ -11,12 +11,13 @@ import numpy as np
 from . import _core
 from . import _pose_input as pose_in
 from . import _validate as v
+from . import general_6r_solver
 from . import limits as lim
 from . import paths
 from . import spherical_family
 from . import three_parallel_family
 from . import ur_family
-from .families import NEAR_GAP, classify
+from .families import GENERAL_6R, NEAR_GAP, classify
 from .jacobian import jacobian
 from .kinematics import Kinematics, dh_to_kin, fwdkin
 from .metrics import wrapped
@@ -61,7 +62,9 @@ class Robot:
     solves it; nearly in one (a calibrated arm, a URDF with rounded angles), the nearest
     exactly structured model's closed form gives each branch's start, carried to kin by pose
     correction and refined by Levenberg-Marquardt to REFINE_TOL (geoik::NearFamilySolver);
-    in none, ValueError naming the nearest family and its gaps.
+    a 6R arm in none (the FANUC CRX, a Kinova JACO 2, any chain) is solved by the general 6R
+    method (family GENERAL_6R, geoik.general_6r_ik: every solution, up to 16 rows, sorted,
+    about 70 us a pose; docs/general_6r.md).
     robot.kin: the arm's kinematics, what fk computes (for an exact arm its joint origins are
     slid along their axes into the family's form, which changes nothing else);
     robot.nominal: the exactly structured model the closed form solves (kin itself for an
@@ -81,16 +84,17 @@ class Robot:
         if not isinstance(kin, Kinematics):
             raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
         found = classify(kin)
-        if found.family is None:
-            if not found.fits:
-                raise ValueError(f"no solver family covers {kin.dof}-joint arms yet")
-            raise ValueError("no solver family fits this arm (exact: every gap within "
-                             f"rounding; near: within {NEAR_GAP}):\n" + str(found))
-        self.family, self.exact, self.classification = found.family, found.exact, found
+        if found.family is None and kin.dof != 6:
+            raise ValueError(f"no solver family covers {kin.dof}-joint arms yet")
+        self.family, self.exact = found.family or GENERAL_6R, found.exact or not found.family
+        self.classification = found
         self.name = name
         self._hooks = _HOOKS.get(self.family.name)
         f = self.family.name
-        if self.exact:
+        if found.family is None:  # every solution of the exact arm, by its eigenproblem
+            self.kin = self.nominal = kin
+            self._solver = general_6r_solver.RobotSolver(kin)
+        elif self.exact:
             H, P, R_6T, sign = _core.form(f, kin.H, kin.P, kin.R_6T)
             self.kin = Kinematics(H * sign, P, R_6T)  # the form's origins, kin's joint senses
             self.nominal = self.kin
@@ -204,7 +208,8 @@ class Robot:
         """Every IK solution of ik(R, p) or ik(T).
 
         R (3, 3) and p (3,) give q (M, dof) and is_ls (M,), M = robot.max_solutions (8 on a
-        UR-style arm, every branch always filled); stacks R (..., 3, 3), p (..., 3) give
+        UR-style arm, every branch always filled; 16 on an arm the general 6R method solves,
+        its solutions sorted, then NaN rows, flagged); stacks R (..., 3, 3), p (..., 3) give
         q (..., M, dof), is_ls (..., M); T is a (..., 4, 4) homogeneous transform. Poses are
         in the frames fk returns. Angles are wrapped to [-pi, pi]. Unreachable poses get
         least-squares solutions flagged in is_ls, not an error; a row that holds no

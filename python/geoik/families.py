@@ -62,15 +62,19 @@ class Classification(NamedTuple):
 
 FAMILIES = tuple(Family(f["name"], f["title"], f["dof"], f["max_solutions"],
                         tuple(f["bit_names"]), tuple(f["measure_axes"])) for f in _core.families())
+# What Robot solves a 6R arm with when no family fits it (geoik.general_6r_ik): no structure
+# asked of the arm, so it is not in the registry and classify never names it.
+GENERAL_6R = Family("general_6r", "Any revolute 6R arm: every solution (up to 16) of the "
+                    "Raghavan-Roth eigenproblem, refined on the exact model", 6, 16, (), ())
 
 
 def family(name):
     """The registered Family called name."""
-    for f in FAMILIES:
+    for f in FAMILIES + (GENERAL_6R,):
         if f.name == name:
             return f
     raise ValueError(f"unknown family {name!r}; the families are "
-                     f"{', '.join(f.name for f in FAMILIES)}")
+                     f"{', '.join(f.name for f in FAMILIES + (GENERAL_6R,))}")
 
 
 def fit(kin, fam):
@@ -103,4 +107,5 @@ def classify(kin):
     return Classification(None, False, fits)
 
 
-__all__ = ["Classification", "Condition", "FAMILIES", "Family", "Fit", "classify", "family"]
+__all__ = ["Classification", "Condition", "FAMILIES", "Family", "Fit", "GENERAL_6R", "classify",
+           "family"]

@@ -10,22 +10,34 @@ from . import _validate as v
 from .kinematics import Kinematics
 
 
+# The chains the eigenproblem can be set up on (geoik::General6R::Form): the arm as given,
+# read from the tool back, and each with its loop closed the other way round (joints 6, 1,
+# ..., 5: the pose becomes the link between the chain's joints 1 and 2).
+FORMULATIONS = ("as_given", "from_tool", "loop", "loop_from_tool")
+
+
 class General6RSolutions(NamedTuple):
     """The solutions of one pose: q (count, 6) rad, sorted; residual (count,) each one's pose
     error (position over the arm's size, or orientation), after refinement on the exact
-    kinematics. degenerate: neither formulation's eigenproblem was usable (the arm is
-    special, e.g. a UR or spherical-wrist family arm): q may then miss solutions and the
-    count is not a complete count. reversed: solved on the chain read from the tool back.
-    cond: the condition estimate of the eigenproblem's leading matrix."""
+    kinematics. degenerate: no formulation's eigenproblem was well conditioned with one
+    solution per root (an arm within ~1e-5 of a special structure can be so): q holds every
+    exact solution the usable formulations gave and may miss some, so the count is not a
+    complete count. reversed: the chain used reads from the tool back. cond: the condition
+    estimate of the eigenproblem's leading matrix. formulation: the chain used (FORMULATIONS).
+    least_squares: no solution reaches the pose, and q's one row is the least pose error
+    found (Levenberg-Marquardt from every eigenvalue), residual its error."""
     q: np.ndarray
     residual: np.ndarray
     degenerate: bool
     reversed: bool
     cond: float
+    formulation: str = "as_given"
+    least_squares: bool = False
 
     @property
     def count(self):
-        return len(self.q)
+        """The number of solutions (0 for a least-squares answer)."""
+        return 0 if self.least_squares else len(self.q)
 
 
 class General6RStack(NamedTuple):
@@ -54,8 +66,9 @@ class General6RSolver:
         v.rotations(R[None], "R")
         p = v.fixed(p, "p", (3,))
         v.check_finite(p, "p")
-        q, residual, reversed_, degenerate, cond = self._solver.ik(R, p)
-        return General6RSolutions(q, residual, bool(degenerate), bool(reversed_), float(cond))
+        q, residual, reversed_, degenerate, cond, form, ls = self._solver.ik(R, p)
+        return General6RSolutions(q, residual, bool(degenerate), bool(reversed_), float(cond),
+                                  FORMULATIONS[form], bool(ls))
 
     def ik_stack(self, R, p):
         R, _ = v.stacked(R, "R", (3, 3))
@@ -64,6 +77,31 @@ class General6RSolver:
             raise ValueError(f"`R` and `p` must hold as many poses, got {len(R)} and {len(p)}")
         v.rotations(R, "R")
         return General6RStack(*self._solver.ik_stack(R, p))
+
+
+class RobotSolver:
+    """Robot's solver (the calls Robot makes of a family's compiled solver) for a 6R arm no
+    family covers: every pose's solutions in max_solutions = 16 rows, sorted, then NaN rows,
+    flagged; where no solution reaches the pose, the least-squares one, flagged. Its rows are
+    solutions, not branches (they reorder from pose to pose), so branch= is refused."""
+
+    def __init__(self, kin):
+        self._solver = _general_6r.General6R(kin.H, kin.P, kin.R_6T)
+
+    @staticmethod
+    def ik_one(R, p, branch):
+        return None  # no fast path: Robot.ik checks the pose and calls ik
+
+    @staticmethod
+    def fast_ik(robot, result_type):
+        return robot._ik_checked
+
+    def ik(self, R, p, valid, threads, branch):
+        if branch >= 0:
+            raise ValueError("`branch` is for arms a family solves; this arm is solved by the "
+                             "general 6R method, whose rows are its solutions sorted by angle "
+                             "(they are not branches): call ik(R, p)")
+        return self._solver.robot_ik(R, p, valid, threads)
 
 
 def general_6r_ik(kin, R, p):

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _core
 from . import limits as lim
-from .families import classify
+from .families import GENERAL_6R, classify
 from .kinematics import Kinematics
 from .arm import Robot
 from .urdf import load_chain
@@ -148,12 +148,15 @@ def _urdf_comment(path):
 
 
 def _classification(kin):
+    """(family, exact, nearest, gap): a 6R arm no registered family fits is solved by the
+    general 6R method, exactly (Robot's GENERAL_6R)."""
     found = classify(kin)
     if not found.fits:
         return None, None, "none", float("inf")
     best = min(found.fits, key=lambda f: f.gap)
-    name = found.family.name if found.family is not None else None
-    return name, (found.exact if name else None), best.family.name, float(best.gap)
+    if found.family is None:
+        return GENERAL_6R.name, True, best.family.name, float(best.gap)
+    return found.family.name, found.exact, best.family.name, float(best.gap)
 
 
 @functools.lru_cache(maxsize=None)
@@ -200,8 +203,8 @@ def robot(name, base=None):
     "ros" (ROS's base_link: UR's Base turned by pi about z).
     URDF presets: Robot.from_urdf of the packaged file (preset_info(name).file), the chain
     from its root (base_link, or base) to tool0 or its last link, its joint limits, named
-    name; base must be left out (the URDF's own base frame is the base). A URDF preset that
-    no registered family solves yet raises ValueError, as Robot.from_urdf does."""
+    name; base must be left out (the URDF's own base frame is the base). A 6-joint preset no
+    registered family fits is solved by the general 6R method (GENERAL_6R)."""
     _check_name(name)
     if name in _urdf_names() or name in _urdf7_names():
         if base is not None:

@@ -15,7 +15,8 @@
 /// vector the (x4, x5), a least-squares solve the (q1, q2), the orientation q6; `refine`
 /// takes each to the exact kinematics.
 /// A special pair (1, 2) (parallel or meeting axes) makes the pencil singular: the chain is
-/// then read from the tool back. Fixed sizes throughout: no heap.
+/// then read from the tool back, or its loop closed the other way (General6R). Fixed sizes
+/// throughout: no heap.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -35,14 +36,20 @@ namespace geoik {
 
 /// The solutions of one pose: q[0..count), sorted lexicographically, each within 1e-12 (m
 /// per arm size, rad) of the pose after refinement, its error in residual (position over arm
-/// size, or orientation, the larger). reversed: solved on the tool-to-base chain. degenerate:
-/// neither formulation had a usable eigenproblem (the UR and spherical-wrist families, for
-/// example): q holds what was found and may miss solutions. cond: the leading matrix's
-/// condition number estimate (1-norm) of the formulation used.
+/// size, or orientation, the larger). formulation: the chain the eigenproblem was set up on
+/// (General6R::Form); reversed: that chain reads from the tool back. degenerate: no
+/// formulation had a well-conditioned eigenproblem whose roots each gave one solution: q
+/// holds what every usable formulation found (each exact) and may miss solutions. cond: the
+/// leading matrix's condition number estimate (1-norm) of the formulation used. Where no
+/// solution reaches the pose, count is 1 and least_squares true: q[0] the best of Levenberg-
+/// Marquardt runs from every eigenvalue's real part (a pose past the reach has its solutions'
+/// x3 as complex pairs), residual[0] its error.
 template <typename T> struct General6RSolutions {
   std::array<Vec6<T>, 16> q{};
   std::array<T, 16> residual{};
   int count = 0;
+  int formulation = 0;
+  bool least_squares = false;  // no exact solution: q[0] is the least-squares one found
   bool reversed = false;
   bool degenerate = false;
   T cond = std::numeric_limits<T>::infinity();
@@ -113,43 +120,72 @@ template <typename T> T ratio_angle(const T* num, const T* den, int n, T t) {
 }  // namespace general_6r_detail
 
 /// The arm's half of the elimination, built once per arm; solve() per pose.
+///
+/// Four formulations (Form): the chain as given and read from the tool back, each also with
+/// its loop closed the other way round, joints (6, 1, 2, 3, 4, 5), so that the pose becomes
+/// the link between its joints 1 and 2. The elimination fails where the chain's joints 1 and
+/// 2 are a special pair (parallel or meeting axes), and a root x3 shared by two solutions (a
+/// spherical wrist's flip keeps q1, q2, q3) leaves Sigma(x3) a two-dimensional null space;
+/// an arm with special pairs at both ends (the UR family, the FANUC CRX, a spherical wrist)
+/// has some formulation free of both: its old pair (6, 1), which the pose sets, is general.
+/// The constructor ranks the four on poses of the arm itself; solve() takes the first clean
+/// one for each pose.
 template <typename T> class General6R {
  public:
   using Mat14x27 = Eigen::Matrix<T, 14, 27>;
+  /// Which chain the eigenproblem is set up on.
+  enum Form { as_given = 0, from_tool = 1, loop = 2, loop_from_tool = 3 };
   static constexpr T t4 = T(0.5772156649), t5 = T(-1.2020569032);  // half-angle offsets
   static constexpr int n_t3 = 4;
   static constexpr T eps = std::numeric_limits<T>::epsilon();
-  // Past it the other formulation is tried, and past it in both the answer is flagged: random
+  // Past it the next formulation is tried, and past it in all the answer is flagged: random
   // arms stay below 3e6 (3000 tried); arms 1e-5 rad from a family reach 1e8 and lose roots.
   static constexpr T cond_limit = T(1e7);
   // |Im x3| / (1 + |x3|) kept (a double root's pair is sqrt(eps) off the axis): Newton decides
   static constexpr T imag_tol = std::max(T(1e-5), T(3e4) * eps);
   static constexpr T accept = std::max(T(1e-9), T(1e4) * eps);      // a refined candidate's error
   static constexpr T distinct = std::max(T(1e-7), T(3e4) * eps);    // rad: one solution
+  // Sigma(x3)'s second-smallest LU pivot over its largest below this: two null vectors
+  static constexpr T shared_root = std::max(T(1e-9), T(1e3) * eps);
 
   explicit General6R(const Kinematics<T>& kin)
-      : kin_(kin), size_(arm_size(kin)), fwd_(kin, size_),
-        rev_(general_6r_detail::reversed(kin), size_) {}
+      : kin_(kin), size_(arm_size(kin)),
+        forms_{Formulation(kin, size_, false, false),
+               Formulation(general_6r_detail::reversed(kin), size_, true, false),
+               Formulation(kin, size_, false, true),
+               Formulation(general_6r_detail::reversed(kin), size_, true, true)} {
+    rank_forms();
+  }
 
   const Kinematics<T>& kin() const { return kin_; }
   T size() const { return size_; }
+  /// The formulations in the order solve() tries them (Form values).
+  const std::array<int, 4>& order() const { return order_; }
 
   General6RSolutions<T> solve(const Mat3<T>& R, const Vec3<T>& p) const {
     General6RSolutions<T> out;
-    std::array<Vec6<T>, 24> start;
-    T cond = T(0);
-    int n = starts(fwd_, R, p, start, cond);
-    out.cond = cond;
-    if (!(cond <= cond_limit)) {
-      std::array<Vec6<T>, 24> start_r;
-      T cond_r = T(0);
-      const int n_r = starts(rev_, R.transpose(), -(R.transpose() * p), start_r, cond_r);
-      if (cond_r < cond) {
-        n = n_r, out.cond = cond_r, out.reversed = true;
-        for (int k = 0; k < n; ++k) start[k] = start_r[k].reverse();
+    std::array<Vec6<T>, 96> start;
+    int n = 0;
+    bool clean = false;
+    T best = std::numeric_limits<T>::infinity();
+    for (int i = 0; i < 4 && !clean; ++i) {
+      const int f = order_[i];
+      T cond = T(0);
+      bool shared = false;
+      const int m = starts(forms_[f], R, p, start.data() + n, cond, shared);
+      clean = cond <= cond_limit && !shared;
+      if (clean) {  // this formulation alone: drop what less usable ones gave
+        for (int k = 0; k < m; ++k) start[k] = start[n + k];
+        n = m;
+      } else if (cond < T(1) / (T(100) * eps)) {
+        n += m;  // usable, so kept in case no formulation is clean
+      }
+      if (clean || cond < best) {
+        best = cond, out.cond = cond, out.formulation = f;
+        out.reversed = forms_[f].reversed;
       }
     }
-    out.degenerate = !(out.cond <= cond_limit);
+    out.degenerate = !clean;
     const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
     for (int k = 0; k < n && out.count < 16; ++k) {
       const Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
@@ -163,31 +199,38 @@ template <typename T> class General6R {
       out.q[out.count] = r.q;
       out.residual[out.count++] = err;
     }
+    if (out.count == 0) least_squares(R, p, out);
     sort(out);
     return out;
   }
 
  private:
   struct Formulation {
-    Kinematics<T> kin;  // lengths over the arm's size
+    Kinematics<T> kin;  // the chain as given or from the tool back, lengths over the arm's size
+    bool reversed;      // kin is the chain read from the tool back
+    bool loop;          // the eigenproblem's chain is kin's joints (6, 1, 2, 3, 4, 5)
     Mat14x27 L;         // L(e, 9a + 3b + c): (1, c, s) basis a of q3, b of q4, c of q5
 
-    Formulation(const Kinematics<T>& k, T size) : kin(k) {
+    Formulation(const Kinematics<T>& k, T size, bool from_tool, bool closed_loop)
+        : kin(k), reversed(from_tool), loop(closed_loop) {
       using namespace general_6r_detail;
       kin.P /= size;
       const Mat3<T> F = fourier<T>();
-      const Eigen::Matrix<T, 3, 6>& H = kin.H;
+      // The eigenproblem chain's axes 3..6 and links p_23..p_56: kin's own, or with the loop
+      // closed the other way, kin's axes 2..5 and links p_12..p_45 (independent of the pose).
+      const int o = loop ? 1 : 0;
+      const auto& H = kin.H;
       const auto& P = kin.P;
       Mat14x27 S;  // S(e, 9i + 3j + k): values at the grid point (i, j, k)
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
           for (int m = 0; m < 3; ++m) {
             const T g = T(2) * pi<T>() / T(3);
-            const Mat3<T> R3 = rot<T>(H.col(2), g * T(i)), R4 = rot<T>(H.col(3), g * T(j)),
-                          R5 = rot<T>(H.col(4), g * T(m));
-            const Vec3<T> u = P.col(3) + R4 * (P.col(4) + R5 * P.col(5));
+            const Mat3<T> R3 = rot<T>(H.col(2 - o), g * T(i)), R4 = rot<T>(H.col(3 - o), g * T(j)),
+                          R5 = rot<T>(H.col(4 - o), g * T(m));
+            const Vec3<T> u = P.col(3 - o) + R4 * (P.col(4 - o) + R5 * P.col(5 - o));
             S.col(9 * i + 3 * j + m) =
-                eq14<T>(P.col(2) + R3 * u, R3 * (R4 * (R5 * H.col(5))));
+                eq14<T>(P.col(2 - o) + R3 * u, R3 * (R4 * (R5 * H.col(5 - o))));
           }
       L.setZero();
       for (int a = 0; a < 3; ++a)
@@ -200,20 +243,100 @@ template <typename T> class General6R {
     }
   };
 
-  /// The eigenproblem's candidate joint vectors for the pose from formulation f; cond its
-  /// leading matrix's condition estimate (inf when the elimination is unusable).
-  int starts(const Formulation& f, const Mat3<T>& R, const Vec3<T>& p,
-             std::array<Vec6<T>, 24>& out, T& cond) const {
+  /// No exact solution: the least pose error reached from every eigenvalue of the formulation
+  /// used (its real part as x3), ranked as geoik's least-squares answers are (position over
+  /// the arm's size and orientation, the larger).
+  void least_squares(const Mat3<T>& R, const Vec3<T>& p, General6RSolutions<T>& out) const {
+    std::array<Vec6<T>, 24> start;
+    T cond = T(0);
+    bool shared = false;
+    const int n = starts(forms_[out.formulation], R, p, start.data(), cond, shared, true);
+    const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
+    T best = std::numeric_limits<T>::infinity();
+    for (int k = 0; k < n; ++k) {
+      const Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
+      const T err = std::max(r.position_error / size_, r.orientation_error);
+      if (err < best) best = err, out.q[0] = r.q, out.residual[0] = err;
+    }
+    out.count = n > 0 && std::isfinite(best);
+    out.least_squares = out.count > 0;
+  }
+
+  /// The order solve() tries the formulations in: by how many of 6 poses of the arm (fixed,
+  /// spread q) each solves cleanly with the generating q among its starts; ties keep Form
+  /// order, so a general arm is solved as given.
+  void rank_forms() {
+    int score[4] = {0, 0, 0, 0};
+    std::array<Vec6<T>, 24> start;
+    for (int t = 0; t < 6; ++t) {
+      Vec6<T> q;
+      for (int j = 0; j < 6; ++j)  // a low-discrepancy spread over [-pi, pi)
+        q[j] = pi<T>() * (T(2) * std::fmod(T(0.5) + T(t * 6 + j + 1) * T(0.6180339887), T(1)) - T(1));
+      const Pose<T> X = fwdkin(kin_, q);
+      for (int f = 0; f < 4; ++f) {
+        T cond = T(0);
+        bool shared = false;
+        const int n = starts(forms_[f], X.R, X.p, start.data(), cond, shared);
+        bool hit = false;
+        for (int k = 0; k < n && !hit; ++k)
+          hit = (start[k] - q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff() <
+                T(1e-4);
+        score[f] += cond <= cond_limit && !shared && hit;
+      }
+    }
+    order_ = {0, 1, 2, 3};
+    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return score[a] > score[b]; });
+  }
+
+  /// The eigenproblem's candidate joint vectors (in the arm's own joint order) for the pose
+  /// from formulation f; cond its leading matrix's condition estimate (inf when the
+  /// elimination is unusable); shared: some root's Sigma(x3) has two null vectors.
+  /// relaxed: every eigenvalue but +-i, its real part as x3 (starts for least squares).
+  int starts(const Formulation& f, const Mat3<T>& R_in, const Vec3<T>& p_in, Vec6<T>* out,
+             T& cond, bool& shared, bool relaxed = false) const {
+    cond = std::numeric_limits<T>::infinity();
+    shared = false;
+    // The pose for f.kin (inverted for the chain from the tool back), lengths over the size.
+    Mat3<T> R = f.reversed ? Mat3<T>(R_in.transpose()) : R_in;
+    Vec3<T> p = f.reversed ? Vec3<T>(-(R_in.transpose() * p_in)) : p_in;
+    p /= size_;
+    Kinematics<T> k = f.kin;
+    if (f.loop) {
+      // Closing the loop the other way: R1 G1 ... R5 G5 R6 G6 = I with G6 = Tr(p_6T) R_6T
+      // X^-1 Tr(p_01) = Tr(t) R_c; from joint 6 on and turned by R_c, the chain
+      // R(R_c^T h6) Tr(R_c^T t) R1 Tr(p_12) ... R5 Tr(p_56) R_c reaches the identity.
+      const Mat3<T> R_c = f.kin.R_6T * R.transpose();
+      const Vec3<T> t = f.kin.P.col(6) + R_c * (f.kin.P.col(0) - p);
+      k.H.col(0) = R_c.transpose() * f.kin.H.col(5);
+      for (int i = 1; i < 6; ++i) k.H.col(i) = f.kin.H.col(i - 1);
+      k.P.col(0).setZero();
+      k.P.col(1) = R_c.transpose() * t;
+      for (int i = 2; i < 7; ++i) k.P.col(i) = f.kin.P.col(i - 1);
+      k.R_6T = R_c;
+      R.setIdentity();
+      p.setZero();
+    }
+    const int n = eigen_starts(f, k, R, p, out, cond, shared, relaxed);
+    for (int i = 0; i < n; ++i) {
+      if (f.loop) out[i] = (Vec6<T>() << out[i].template tail<5>(), out[i][0]).finished();
+      if (f.reversed) out[i] = out[i].reverse().eval();
+    }
+    return n;
+  }
+
+  /// The eigenproblem's starts on the chain k at the pose (R, p), k's lengths and p over the
+  /// arm's size; f.L its left half's table.
+  int eigen_starts(const Formulation& f, const Kinematics<T>& k, const Mat3<T>& R,
+                   const Vec3<T>& p, Vec6<T>* out, T& cond, bool& shared, bool relaxed) const {
     using namespace general_6r_detail;
     using Mat12 = Eigen::Matrix<T, 12, 12>;
     using Mat24 = Eigen::Matrix<T, 24, 24>;
     const T inf = std::numeric_limits<T>::infinity();
-    cond = inf;
     const Mat3<T> F = fourier<T>();
-    const auto& H = f.kin.H;
-    const auto& P = f.kin.P;
-    const Mat3<T> R_06 = R * f.kin.R_6T.transpose();
-    const Vec3<T> a = (p / size_ - R_06 * P.col(6)) - P.col(0), l_0 = R_06 * H.col(5);
+    const auto& H = k.H;
+    const auto& P = k.P;
+    const Mat3<T> R_06 = R * k.R_6T.transpose();
+    const Vec3<T> a = (p - R_06 * P.col(6)) - P.col(0), l_0 = R_06 * H.col(5);
     // The pose's (q1, q2) table C(e, 3a + b), from the 3x3 grid.
     Eigen::Matrix<T, 14, 9> S, C;
     for (int i = 0; i < 3; ++i) {
@@ -287,12 +410,16 @@ template <typename T> class General6R {
     int n = 0;
     for (int k = 0; k < n_lam; ++k) {
       const std::complex<T> lam = lams[k];
-      if (!(std::abs(lam.imag()) <= imag_tol * (T(1) + std::abs(lam)))) continue;
+      if (relaxed ? std::abs(std::abs(lam.imag()) - T(1)) + std::abs(lam.real()) < T(1e-6)
+                  : !(std::abs(lam.imag()) <= imag_tol * (T(1) + std::abs(lam))))
+        continue;  // relaxed: all but the eigenvalues +-i every arm has
       const T x3 = lam.real(), w3 = T(1) / (T(1) + x3 * x3);
       // Sigma(x3)'s null vector from its full-pivot LU: U w = 0 with w's last entry 1.
       const Mat12 Sx = (best[0] * w3 + best[1] * (x3 * w3) + best[2] * (x3 * x3 * w3)).eval();
       const Eigen::FullPivLU<Mat12> flu(Sx);
       const Mat12& U = flu.matrixLU();
+      // Two null vectors (two solutions with this x3): the one below mixes them.
+      if (std::abs(U(10, 10)) <= shared_root * std::abs(U(0, 0))) shared = true;
       Eigen::Matrix<T, 12, 1> wv;
       wv[11] = T(1);
       for (int i = 10; i >= 0; --i) {
@@ -353,7 +480,8 @@ template <typename T> class General6R {
 
   Kinematics<T> kin_;
   T size_;
-  Formulation fwd_, rev_;
+  std::array<Formulation, 4> forms_;
+  std::array<int, 4> order_{};
 };
 
 /// Every solution of one pose, the arm's tables built on the way (General6R to reuse them).

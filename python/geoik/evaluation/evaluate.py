@@ -48,7 +48,9 @@ class Solver:
     def solve(self, R, p):
         if self.solve_stack is not None:
             Q, is_ls = self.solve_stack(R, p)
-            return Q, is_ls, np.ones(is_ls.shape, dtype=bool)
+            # a row that holds no solution (NaN, flagged: the general 6R method's rows past
+            # its count) is padding, not an answer
+            return Q, is_ls, ~(np.isnan(Q).all(-1) & is_ls)
         sols = [self.solve_one(R[i], p[i]) for i in range(len(p))]
         m = max([len(Q) for Q, _ in sols] + [1])
         Q = np.full((len(p), m, 6), np.nan)
