@@ -20,12 +20,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The Python module is built for every instruction set and picks one at import, as
-# `pip install .` builds it anywhere; here also for this CPU (-march=native), the yardstick
-# `geoik evaluate` times the portable builds against, and the microbenchmark is built for this
-# CPU. GEOIK_NATIVE=OFF leaves both out.
+# `pip install .` builds it anywhere. `scripts/setup.sh evaluate` also builds it for this CPU
+# (-march=native), the yardstick `geoik evaluate` times the portable builds against (the
+# tests do without: one build fewer). The microbenchmark is built for this CPU.
+# GEOIK_NATIVE=OFF leaves both out.
 GEOIK_NATIVE="${GEOIK_NATIVE:-ON}"
-if [ "$GEOIK_NATIVE" = ON ] && [ "$(uname -m)" = x86_64 ]; then
+if [ "${1:-}" = evaluate ] && [ "$GEOIK_NATIVE" = ON ] && [ "$(uname -m)" = x86_64 ]; then
   export GEOIK_PYTHON_ISAS="${GEOIK_PYTHON_ISAS:-base;avx2;avx512;native}"
+elif [ -n "${1:-}" ] && [ "$1" != evaluate ]; then
+  echo "usage: scripts/setup.sh [evaluate]" >&2
+  exit 2
 fi
 export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 

@@ -1,6 +1,5 @@
-"""The C++ side: the core's own tests (float and double, no heap, NaN), also under ASan and
-UBSan, and a consumer project that finds the installed CMake package and includes
-<geoik/geoik.hpp>."""
+"""The C++ side: the core's own tests (float and double, no heap, NaN) under ASan and UBSan,
+and a consumer project that finds the installed CMake package and includes <geoik/geoik.hpp>."""
 
 import os
 import shutil
@@ -21,21 +20,16 @@ def run(*cmd):
 
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory):
+    """The CMake package installed into a prefix (headers and config files: nothing to build).
+    The C++ tests run in the sanitizer build below, not a second time in a Release build:
+    the Python tests run the same code compiled with -O3 for SSE2, AVX2 and AVX-512, and the
+    consumer below in a Release build of its own, double and float."""
     build, prefix = tmp_path_factory.mktemp("build"), tmp_path_factory.mktemp("prefix")
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
-    # For this machine's widest SIMD (the sanitizer build below takes the portable SSE2 path).
     run("cmake", "-S", ROOT, "-B", build, *generator, "-DCMAKE_BUILD_TYPE=Release",
-        f"-DCMAKE_INSTALL_PREFIX={prefix}", "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=ON",
-        "-DGEOIK_NATIVE=ON")
-    run("cmake", "--build", build, "--parallel", str(os.cpu_count() or 2))
+        f"-DCMAKE_INSTALL_PREFIX={prefix}", "-DGEOIK_BUILD_TESTS=OFF", "-DGEOIK_INSTALL=ON")
     run("cmake", "--install", build)
     return build, prefix
-
-
-def test_core_tests(installed):
-    build, _ = installed
-    out = run("ctest", "--test-dir", build, "--output-on-failure")
-    assert "100% tests passed" in out
 
 
 def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
@@ -48,7 +42,7 @@ def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
         "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=OFF", "-DGEOIK_SANITIZE=ON")
     run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2))
     out = run("ctest", "--test-dir", tmp_path, "--output-on-failure")
-    assert "100% tests passed" in out
+    assert "100% tests passed" in out and "out of 3" in out  # all three programs
 
 
 def test_consumer_finds_installed_package(installed, tmp_path):

@@ -44,10 +44,12 @@ def pose_distance(robot, Q, R, p):
 
 @pytest.mark.parametrize("name", ALL_ROBOTS)
 def test_agrees_with_reference(name):
-    # The same 10,000 poses as the round trip, solution by solution (same branch order).
+    # The round trip's poses, solution by solution (same branch order): all 10,000 on the
+    # UR5e, the first 1,000 on the others (the plain-Python reference takes 3 ms a pose; the
+    # C++ round trip above covers all 10,000 on every preset).
     robot = geoik.robot(name)
     kin = reference_kin(robot)
-    n = N_ROUND_TRIP
+    n = N_ROUND_TRIP if name == "ur5e" else N_ROUND_TRIP // 10
     q = random_q(np.random.default_rng(1000 + ALL_ROBOTS.index(name)), n)
     R, p = robot.fk(q)
     Q, is_ls = robot.ik(R, p)
@@ -64,7 +66,7 @@ def test_agrees_with_reference(name):
             polished += 1
             near = lambda q: pose_distance(robot, q, R[i], p[i])
             assert (near(Q[i][moved]) <= near(Q_ref[moved]) * (1 + 1e-12) + 1e-15).all()
-    assert polished <= n // 1000, polished  # rare: measured 1 of 10,000 on the ur30
+    assert polished <= max(1, n // 1000), polished  # rare: measured 1 of 10,000 on the ur30
 
 
 def test_zero_pose_of_the_seed():

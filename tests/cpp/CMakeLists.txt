@@ -1,25 +1,33 @@
 # C++ tests of the core: float and double instantiation, no heap on solve paths, round trips.
-add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp
-               test_general_6r.cpp instantiate.cpp)
-target_link_libraries(geoik_test_core PRIVATE geoik::geoik)
-target_compile_options(geoik_test_core PRIVATE ${GEOIK_ARCH_FLAGS})
-# Eigen counts its own allocations only with this defined; the test switches them off.
-# Eigen checks its allocations only with this defined, and through eigen_assert, so NDEBUG
-# is undone here even in a Release build.
-target_compile_definitions(geoik_test_core PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_compile_options(geoik_test_core PRIVATE -UNDEBUG)
-target_compile_options(geoik_test_core PRIVATE -Wall -Wextra -Wdouble-promotion -Werror)
-if(GEOIK_NATIVE)
-  # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_*) as uninitialised once
-  # inlined into our code: a false positive, kept as a warning.
-  target_compile_options(geoik_test_core PRIVATE -Wno-error=uninitialized
-                         -Wno-error=maybe-uninitialized)
-endif()
-add_test(NAME geoik_test_core COMMAND geoik_test_core)
+# The families and the shared pieces in one program; the general 6R solver apart, double and
+# float each in a program of its own, so that the build runs them on two cores: its fixed-size
+# 24x24 eigenproblem is 5.7 CPU minutes of compile under the sanitizers (both scalars).
+add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp instantiate.cpp)
+add_executable(geoik_test_general_6r test_general_6r.cpp)
+add_executable(geoik_test_general_6r_float test_general_6r_float.cpp)
+set(GEOIK_TESTS geoik_test_core geoik_test_general_6r geoik_test_general_6r_float)
 if(GEOIK_SANITIZE)
   # Any report is an error: UBSan must not recover, so ctest sees a failing exit code.
   set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
-  target_compile_options(geoik_test_core PRIVATE ${GEOIK_SANITIZE_FLAGS})
-  target_link_options(geoik_test_core PRIVATE ${GEOIK_SANITIZE_FLAGS})
 endif()
+foreach(test ${GEOIK_TESTS})
+  target_link_libraries(${test} PRIVATE geoik::geoik)
+  target_compile_options(${test} PRIVATE ${GEOIK_ARCH_FLAGS})
+  # Eigen checks its allocations only with this defined, and through eigen_assert, so NDEBUG
+  # is undone here even in a Release build.
+  target_compile_definitions(${test} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  target_compile_options(${test} PRIVATE -UNDEBUG)
+  target_compile_options(${test} PRIVATE -Wall -Wextra -Wdouble-promotion -Werror)
+  if(GEOIK_NATIVE)
+    # GCC 12 reports its own AVX-512 intrinsics (_mm512_undefined_*) as uninitialised once
+    # inlined into our code: a false positive, kept as a warning.
+    target_compile_options(${test} PRIVATE -Wno-error=uninitialized
+                           -Wno-error=maybe-uninitialized)
+  endif()
+  if(GEOIK_SANITIZE)
+    target_compile_options(${test} PRIVATE ${GEOIK_SANITIZE_FLAGS})
+    target_link_options(${test} PRIVATE ${GEOIK_SANITIZE_FLAGS})
+  endif()
+  add_test(NAME ${test} COMMAND ${test})
+endforeach()

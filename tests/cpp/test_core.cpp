@@ -543,7 +543,6 @@ template <typename T> void test_sp56(double res_tol, double angle_tol, int max_f
 }
 
 namespace geoik { void test_srs(); }  // test_srs.cpp
-namespace geoik { void test_general_6r(); }  // test_general_6r.cpp
 
 int main() {
   test_closest();
@@ -558,7 +557,6 @@ int main() {
   test_nan<float>();
   test_families();  // test_families.cpp: the contract of every registered family
   test_srs();       // test_srs.cpp: the 7-joint SRS family
-  test_general_6r();
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
   test_calibrated<float>(8e-6, 1e-3, 0.98);

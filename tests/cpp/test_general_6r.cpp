@@ -1,6 +1,10 @@
-// The general 6R solver (general_6r.hpp): random arms, the 16-solution arm of
-// tests/test_general_6r.py, no heap, float compiled and run.
+// geoik_test_general_6r: the general 6R solver (general_6r.hpp) in double: random arms, the
+// 16-solution arm of tests/test_general_6r.py, no heap, a UR arm by the loop formulation.
+// Its float twin is test_general_6r_float.cpp (each instantiation of the 24x24 eigenproblem
+// is minutes of compile time: two files build on two cores).
 #include <geoik/general_6r.hpp>
+
+#include <cstdlib>
 
 #include "check.hpp"
 
@@ -65,27 +69,44 @@ void test_sixteen() {
   CHECK(s.count == 16 && contains(s, q, 1e-7), "16-solution arm: %d", s.count);
 }
 
-void test_float() {
-  std::mt19937 rng(6);
-  int found = 0, n = 50;
+/// A UR arm: pairs (1, 2) and (5, 6) both meet, so only the loop closed the other way is
+/// usable; every solution of the UR closed form, and nothing else.
+void test_ur_by_the_loop() {
+  std::mt19937 rng(7);
+  const Kinematics<double> kin = robots::ur5e<double>();
+  const General6R<double> solver(kin);
+  int same = 0, n = 100;
   for (int t = 0; t < n; ++t) {
-    const Kinematics<float> kin = random_arm<float>(rng);
-    const Vec6<float> q = random_q<float>(rng);
-    const Pose<float> X = fwdkin(kin, q);
-    Eigen::internal::set_is_malloc_allowed(false);
-    const General6RSolutions<float> s = general_6r_ik(kin, X.R, X.p);
-    Eigen::internal::set_is_malloc_allowed(true);
-    found += contains(s, q, 1e-2);
+    const Pose<double> X = fwdkin(kin, random_q<double>(rng));
+    const General6RSolutions<double> s = solver.solve(X.R, X.p);
+    const SolutionSet<Vec6<double>, 8> closed = ur_ik(kin, X.R, X.p);
+    int distinct = 0;
+    bool all_found = true;
+    for (int b = 0; b < 8; ++b) {
+      if (closed.is_ls[b]) continue;
+      bool repeat = false;
+      for (int c = 0; c < b && !repeat; ++c) {
+        double d = 0;
+        for (int j = 0; j < 6; ++j)
+          d = std::max(d, std::abs(wrap_to_pi(closed.value[b][j] - closed.value[c][j])));
+        repeat = !closed.is_ls[c] && d < 1e-7;
+      }
+      distinct += !repeat;
+      all_found = all_found && contains(s, closed.value[b], 1e-9);
+    }
+    same += !s.degenerate && s.formulation == General6R<double>::loop && all_found &&
+            s.count == distinct;
   }
-  CHECK(found >= 45, "float: generating q found %d of %d", found, n);
+  CHECK(same == n, "UR5e by the loop formulation: %d of %d poses", same, n);
 }
 
 }  // namespace
-
-void test_general_6r() {
-  test_random_arms();
-  test_sixteen();
-  test_float();
-}
-
 }  // namespace geoik
+
+int main() {
+  geoik::test_random_arms();
+  geoik::test_sixteen();
+  geoik::test_ur_by_the_loop();
+  std::printf("%d passed, %d failed\n", geoik::check::passes, geoik::check::failures);
+  return geoik::check::failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -270,8 +270,10 @@ template <typename T> class General6R {
     std::array<Vec6<T>, 24> start;
     for (int t = 0; t < 6; ++t) {
       Vec6<T> q;
-      for (int j = 0; j < 6; ++j)  // a low-discrepancy spread over [-pi, pi)
-        q[j] = pi<T>() * (T(2) * std::fmod(T(0.5) + T(t * 6 + j + 1) * T(0.6180339887), T(1)) - T(1));
+      for (int j = 0; j < 6; ++j) {  // a low-discrepancy spread over [-pi, pi)
+        const T u = std::fmod(T(0.5) + T(t * 6 + j + 1) * T(0.6180339887), T(1));
+        q[j] = pi<T>() * (T(2) * u - T(1));
+      }
       const Pose<T> X = fwdkin(kin_, q);
       for (int f = 0; f < 4; ++f) {
         T cond = T(0);
@@ -285,7 +287,8 @@ template <typename T> class General6R {
       }
     }
     order_ = {0, 1, 2, 3};
-    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return score[a] > score[b]; });
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](int a, int b) { return score[a] > score[b]; });
   }
 
   /// The eigenproblem's candidate joint vectors (in the arm's own joint order) for the pose
@@ -297,9 +300,9 @@ template <typename T> class General6R {
     cond = std::numeric_limits<T>::infinity();
     shared = false;
     // The pose for f.kin (inverted for the chain from the tool back), lengths over the size.
-    Mat3<T> R = f.reversed ? Mat3<T>(R_in.transpose()) : R_in;
-    Vec3<T> p = f.reversed ? Vec3<T>(-(R_in.transpose() * p_in)) : p_in;
-    p /= size_;
+    Mat3<T> R = R_in;
+    Vec3<T> p = p_in / size_;
+    if (f.reversed) R.transposeInPlace(), p = -(R * p);
     Kinematics<T> k = f.kin;
     if (f.loop) {
       // Closing the loop the other way: R1 G1 ... R5 G5 R6 G6 = I with G6 = Tr(p_6T) R_6T

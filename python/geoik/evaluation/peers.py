@@ -238,6 +238,13 @@ SSIK_ARMS = {
     "ur5": "ur5_ik", "ur3e": "ur3e_ik", "ur5e": "ur5e_ik", "ur7e": "ur7e_ik",
     "ur10e": "ur10e_ik", "ur12e": "ur12e_ik", "ur16e": "ur16e_ik", "ur20": "ur20_ik",
     "ur30": "ur30_ik",
+    # the cobots no closed-form family fits (and the two near spherical ones)
+    "fanuc_crx5ia": "fanuc_crx5ia_ik", "fanuc_crx10ia": "fanuc_crx10ia_ik",
+    "fanuc_crx10ia_l": "fanuc_crx10ial_ik", "fanuc_crx20ia_l": "fanuc_crx20ial_ik",
+    "fanuc_crx30ia": "fanuc_crx30ia_ik", "yaskawa_hc10": "hc10_ik", "ufactory_xarm6": "xarm6_ik",
+    "kinova_gen3_lite": "gen3_lite_ik",  # (ssik's jaco2_ik is 8.1e-7 m off kinova_jaco2)
+    "rokae_xmate_cr7": "xmatecr7_ik", "rokae_xmate_sr3": "xmatesr3_ik",
+    "doosan_m1013": "m1013_ik",  # (ssik's piper_ik is another PiPER model than agilex_piper)
 }
 SSIK_MATCH = 1e-9  # largest |T_geoik - B T_ssik E| entry (m, or rotation entries) accepted
 SSIK_FIT_Q = np.random.default_rng(20240601).uniform(-np.pi, np.pi, (24, 6))
