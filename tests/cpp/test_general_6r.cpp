@@ -7,31 +7,10 @@
 #include <cstdlib>
 
 #include "check.hpp"
+#include "general_6r_check.hpp"
 
 namespace geoik {
 namespace {
-
-template <typename T> Kinematics<T> random_arm(std::mt19937& rng) {
-  std::normal_distribution<double> N(0.0, 1.0);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  Kinematics<T> kin;
-  for (int i = 0; i < 6; ++i) {
-    Vec3<double> h(N(rng), N(rng), N(rng));
-    kin.H.col(i) = (h / h.norm()).cast<T>();
-  }
-  for (int i = 0; i < 7; ++i) kin.P.col(i) = Vec3<double>(U(rng), U(rng), U(rng)).cast<T>();
-  kin.R_6T = rot<T>(kin.H.col(0), T(U(rng) * 3));
-  return kin;
-}
-
-template <typename T> bool contains(const General6RSolutions<T>& s, const Vec6<T>& q, double tol) {
-  for (int i = 0; i < s.count; ++i) {
-    double d = 0;
-    for (int j = 0; j < 6; ++j) d = std::max(d, double(std::abs(wrap_to_pi(s.q[i][j] - q[j]))));
-    if (d < tol) return true;
-  }
-  return false;
-}
 
 void test_random_arms() {
   std::mt19937 rng(5);
