@@ -7,15 +7,15 @@
 #include <random>
 #include <vector>
 
-#include <geoik/general_6r.hpp>
 #include <geoik/geoik.hpp>
 #include <geoik/families/srs.hpp>
 
+#include "ring.hpp"
+
 using namespace geoik;
+using namespace geoik_bench;
 
 namespace {
-
-constexpr int kRing = 1024;
 
 template <typename T> struct Problems {
   std::array<Vec3<T>, kRing> a, b, k;
@@ -67,30 +67,6 @@ template <typename T> Problems<T> problems_on(const Kinematics<T>& kin) {
 template <typename T> const Problems<T>& spherical_problems() {
   static const Problems<T> p = problems_on(SphericalTwoParallelFamily::example<T>());
   return p;
-}
-
-/// One item per iteration: solve(i) on problem i of the ring, its result kept alive.
-template <typename Solve> void ring(benchmark::State& state, Solve solve) {
-  int i = 0;
-  for (auto _ : state) {
-    auto result = solve(i);
-    benchmark::DoNotOptimize(result);
-    i = (i + 1) % kRing;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-/// The whole ring per iteration, as one stack: solve(outputs) fills outputs; time per pose.
-template <typename T, typename Solve>
-void stack(benchmark::State& state, std::size_t outputs, Solve solve) {
-  std::vector<T> out(outputs);
-  std::vector<char> is_ls(outputs);
-  for (auto _ : state) {
-    solve(out.data(), reinterpret_cast<bool*>(is_ls.data()));
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * kRing);
 }
 
 template <typename T> void BM_sp1(benchmark::State& state) {
@@ -328,30 +304,6 @@ void BM_srs_ik_stack(benchmark::State& state) {
     P.solver.solve(kRing, P.R_rows.data(), P.p_rows.data(), P.psi.data(), Q, is_ls);
   });
 }
-// Every solution of a general 6R arm (random axes and offsets, seeded): the 24x24
-// eigenproblem, back-substitution and refinement of each root; the tables built once per arm.
-void BM_general_6r_ik(benchmark::State& state) {
-  struct Ring {
-    Kinematics<double> kin;
-    std::array<Pose<double>, kRing> pose;
-    Ring() {
-      std::mt19937 rng(7);
-      std::normal_distribution<double> N(0.0, 1.0);
-      std::uniform_real_distribution<double> U(-1.0, 1.0), Q(-3.141592653589793, 3.141592653589793);
-      for (int i = 0; i < 6; ++i) kin.H.col(i) = Vec3d(N(rng), N(rng), N(rng)).normalized();
-      for (int i = 0; i < 7; ++i) kin.P.col(i) = Vec3d(U(rng), U(rng), U(rng));
-      for (auto& X : pose) {
-        Vec6d q;
-        for (int j = 0; j < 6; ++j) q[j] = Q(rng);
-        X = fwdkin(kin, q);
-      }
-    }
-  };
-  static const Ring C;
-  const General6R<double> solver(C.kin);
-  ring(state, [&](int i) { return solver.solve(C.pose[i].R, C.pose[i].p).count; });
-}
-
 }  // namespace
 
 BENCHMARK(BM_sp1<double>);
@@ -371,7 +323,6 @@ BENCHMARK(BM_ur_ik_branch<float>);
 BENCHMARK(BM_ur_ik_branch_stack<double>);
 BENCHMARK(BM_ur_ik_branch_stack<float>);
 BENCHMARK(BM_ur_ik_calibrated);
-BENCHMARK(BM_general_6r_ik);
 BENCHMARK(BM_spherical_ik<double>);
 BENCHMARK(BM_spherical_ik<float>);
 BENCHMARK(BM_spherical_ik_stack<double>);
