@@ -73,11 +73,14 @@ PYBIND11_MODULE(_general_6r, m) {
         return py::make_tuple(Q, count, degenerate);
       }, py::arg("R"), py::arg("p"))
       // Robot's stack call for an arm no family covers: robot_ik(R (N, 3, 3), p (N, 3), valid
-      // (N,) bool or None, threads) -> Q (N, 16, 6), is_ls (N, 16): each pose's solutions
-      // sorted, then NaN rows, flagged; where none reaches the pose, the least-squares one,
-      // flagged, first. Poses not valid (or not finite) get NaN rows.
+      // (N,) bool or None, threads, exact_tol) -> Q (N, 16, 6), is_ls (N, 16): each pose's
+      // solutions sorted, then NaN rows, flagged; where none reaches the pose, the
+      // least-squares one, flagged, first. A solution whose residual (position over the arm's
+      // size, or orientation) exceeds exact_tol is flagged too: the solver keeps candidates
+      // to 1e-9 (a root next to a double one converges slowly), Robot calls exact only what
+      // reproduces the pose to 1e-12. Poses not valid (or not finite) get NaN rows.
       .def("robot_ik", [](const General6R<double>& solver, const Array& R, const Array& p,
-                          const py::object& valid, int threads) {
+                          const py::object& valid, int threads, double exact_tol) {
         require_shape(R, {-1, 3, 3}, "R");
         require_shape(p, {-1, 3}, "p");
         const py::ssize_t n = R.shape(0);
@@ -105,7 +108,8 @@ PYBIND11_MODULE(_general_6r, m) {
             for (int i = 0; i < 16; ++i) {
               Eigen::Map<Vec6d>(q_out + 96 * k + 6 * i) =
                   i < s.count ? s.q[i] : Vec6d::Constant(std::nan(""));
-              ls_out[16 * k + i] = i >= s.count || s.least_squares;
+              ls_out[16 * k + i] =
+                  i >= s.count || s.least_squares || !(s.residual[i] <= exact_tol);
             }
           }
         };
@@ -114,7 +118,8 @@ PYBIND11_MODULE(_general_6r, m) {
           parallel_chunks(n, threads, 4, 1, solve_range);  // ~70 us a pose
         }
         return py::make_tuple(Q, is_ls);
-      }, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(), py::arg("threads") = 1)
+      }, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(), py::arg("threads") = 1,
+         py::arg("exact_tol") = 1e-12)
       .def_property_readonly("size", &General6R<double>::size)
       .def_property_readonly("order", [](const General6R<double>& solver) {
         const auto& o = solver.order();

@@ -2,7 +2,7 @@
 # The families and the shared pieces in one program; the general 6R solver apart, double and
 # float each in a program of its own, so that the build runs them on two cores: its fixed-size
 # 24x24 eigenproblem is 5.7 CPU minutes of compile under the sanitizers (both scalars).
-add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp instantiate.cpp)
+add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp)
 add_executable(geoik_test_general_6r test_general_6r.cpp)
 add_executable(geoik_test_general_6r_float test_general_6r_float.cpp)
 set(GEOIK_TESTS geoik_test_core geoik_test_general_6r geoik_test_general_6r_float)
@@ -31,3 +31,11 @@ foreach(test ${GEOIK_TESTS})
   endif()
   add_test(NAME ${test} COMMAND ${test})
 endforeach()
+
+# Explicit instantiation of every template for both scalars is a check of the compile alone (no
+# code of it runs), so it is built without the sanitizers and at -O0, as an object library of
+# the default build: 216 s of the sanitizer build's compile time when it was part of the tests.
+add_library(geoik_test_instantiate OBJECT instantiate.cpp)
+target_link_libraries(geoik_test_instantiate PRIVATE geoik::geoik)
+target_compile_options(geoik_test_instantiate PRIVATE ${GEOIK_ARCH_FLAGS} -O0 -Wall -Wextra
+                       -Wdouble-promotion -Werror)

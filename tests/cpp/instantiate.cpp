@@ -1,5 +1,5 @@
-// Explicit instantiation compiles every template for both scalars, used or not (its own
-// translation unit, so that the three test files build side by side).
+// Explicit instantiation compiles every template for both scalars, used or not: a check of
+// the compile alone (tests/cpp/CMakeLists.txt builds it without the sanitizers, at -O0).
 #include <geoik/geoik.hpp>
 #include <geoik/quartic.hpp>
 #include <geoik/sp5.hpp>
