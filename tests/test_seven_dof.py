@@ -320,12 +320,22 @@ def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint():
     assert c.distance < 1e-9 and np.abs(c.q - q).max() < 1e-9
 
 
-def test_a_locked_arm_no_family_solves_says_what_it_found():
+def test_a_locked_arm_no_family_solves_is_a_general_6r():
+    """Panda with joint 0 held: no family fits the other six from the base or the tool, so
+    the general 6R method solves them: 16 rows, the generating q among them, every exact
+    row reproducing the pose with q[0] held; held elsewhere, every exact row still does."""
     robot = geoik.robot("franka_panda")
-    R, p = robot.fk(np.full(7, 0.3) - np.array([0, 0, 0, 2, 0, -1.5, 0]))
-    with pytest.raises(ValueError, match=r"locking joint 0 \(q\[0\]\) .* no registered 6R family"
-                       r"(.|\n)*from the base: family: none(.|\n)*from the tool: family: none"):
-        robot.ik(R, p, locked={0: 0.1})
+    q = np.full(7, 0.3) - np.array([0, 0, 0, 2, 0, -1.5, 0])
+    R, p = robot.fk(q)
+    for angle in (0.3, 0.1):
+        sol = robot.ik(R, p, locked={0: angle})
+        assert sol.q.shape == (16, 7)
+        exact = sol.q[~sol.is_ls]
+        assert len(exact) and np.all(exact[:, 0] == angle)
+        R_s, p_s = robot.fk(exact)
+        assert np.abs(p_s - p).max() < 1e-12 * robot.size and np.abs(R_s - R).max() < 1e-12
+        if angle == 0.3:
+            assert np.abs(wrapped(exact - q)).max(-1).min() < 1e-9
 
 
 # Bad input -------------------------------------------------------------------------------------

@@ -17,7 +17,7 @@ from . import paths
 from . import spherical_family
 from . import three_parallel_family
 from . import ur_family
-from .families import GENERAL_6R, NEAR_GAP, classify
+from .families import GENERAL_6R, classify
 from .jacobian import jacobian
 from .kinematics import Kinematics, dh_to_kin, fwdkin
 from .metrics import wrapped
@@ -63,8 +63,8 @@ class Robot:
     exactly structured model's closed form gives each branch's start, carried to kin by pose
     correction and refined by Levenberg-Marquardt to REFINE_TOL (geoik::NearFamilySolver);
     a 6R arm in none (the FANUC CRX, a Kinova JACO 2, any chain) is solved by the general 6R
-    method (family GENERAL_6R, geoik.general_6r_ik: every solution, up to 16 rows, sorted,
-    about 70 us a pose; docs/general_6r.md).
+    method (family GENERAL_6R, geoik.general_6r_ik: every solution, up to 16 rows, sorted;
+    about 70 us a pose in C++; docs/general_6r.md).
     robot.kin: the arm's kinematics, what fk computes (for an exact arm its joint origins are
     slid along their axes into the family's form, which changes nothing else);
     robot.nominal: the exactly structured model the closed form solves (kin itself for an
@@ -84,14 +84,16 @@ class Robot:
         if not isinstance(kin, Kinematics):
             raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
         found = classify(kin)
-        if found.family is None and kin.dof != 6:
+        general = found.family is None  # no family fits: the general 6R method, exactly
+        if general and kin.dof != 6:
             raise ValueError(f"no solver family covers {kin.dof}-joint arms yet")
-        self.family, self.exact = found.family or GENERAL_6R, found.exact or not found.family
+        self.family = GENERAL_6R if general else found.family
+        self.exact = general or found.exact
         self.classification = found
         self.name = name
         self._hooks = _HOOKS.get(self.family.name)
         f = self.family.name
-        if found.family is None:  # every solution of the exact arm, by its eigenproblem
+        if general:
             self.kin = self.nominal = kin
             self._solver = general_6r_solver.RobotSolver(kin)
         elif self.exact:
@@ -143,9 +145,10 @@ class Robot:
     def from_urdf(source, base_link=None, tip_link=None, name=None):
         """The arm of a URDF (a path, or the XML as a string): the serial chain from
         base_link to tip_link (defaults: the root, and the single leaf or tool0; see
-        geoik.urdf), its joint limits read, classified and solved. Xacro files must be
-        expanded with xacro first; prismatic joints, mimic joints and arms no family covers
-        are refused with a ValueError naming what is wrong."""
+        geoik.urdf), its joint limits read, classified and solved (a 6R chain no family fits
+        by the general 6R method). Xacro files must be expanded with xacro first; prismatic
+        joints, mimic joints and chains of other than 6 or 7 joints are refused with a
+        ValueError naming what is wrong."""
         chain = load_chain(source, base_link, tip_link)
         n = chain.H.shape[1]
         if n not in (6, 7):

@@ -128,9 +128,11 @@ def reversed_kinematics(kin):
 
 
 class _Locked:
-    """A 7R arm with one joint held: the 6R Robot that solves it, direct or reversed."""
+    """A 7R arm with one joint held: the 6R Robot that solves it, direct or reversed; where
+    no registered family fits either, the general 6R method (unless families_only, which
+    raises ValueError saying what was found)."""
 
-    def __init__(self, robot7, joint, angle):
+    def __init__(self, robot7, joint, angle, families_only=False):
         from .arm import Robot  # arm imports this module
         kin6 = locked_kinematics(robot7.kin, joint, angle)
         self.joint, self.angle, self.reversed = joint, float(angle), False
@@ -138,14 +140,15 @@ class _Locked:
         if found.family is None:
             kin_r = reversed_kinematics(kin6)
             found_r = classify(kin_r)
-            if found_r.family is None:
+            if found_r.family is not None:
+                kin6, found, self.reversed = kin_r, found_r, True
+            elif families_only:
                 raise ValueError(
                     f"locking joint {joint} (q[{joint}]) of this 7R arm leaves a 6R arm that no "
                     "registered 6R family solves, from the base or from the tool:\n"
                     f"from the base: {found}\nfrom the tool: {found_r}")
-            kin6, found, self.reversed = kin_r, found_r, True
         self.robot = Robot(kin6)
-        self.family = found.family
+        self.family = self.robot.family
 
     def ik_one(self, R, p):
         """Every solution of one pose (R (3, 3), p (3,)), checked by the 6R Robot.ik:
@@ -236,8 +239,8 @@ class SevenDofRobot:
         flagged. SRS arms only (robot.family).
         locked: {j: angle}, joint j (0-based) held at angle (rad): the other six joints by
         the 6R family that solves them (Robot.ik's rows: (..., M, 7), M that family's
-        max_solutions, q[..., j] = angle). ValueError where no registered 6R family solves
-        the locked arm, saying what it found.
+        max_solutions, q[..., j] = angle); where no registered 6R family solves the locked
+        arm from the base or the tool, the general 6R method (16 rows).
         Poses, on_invalid and project_rotation as for the 6R Robot.ik; branch=b returns
         IKSolution (row b alone). threads is accepted for the 6R signature (one thread).
         """
@@ -331,16 +334,15 @@ class SevenDofRobot:
     @functools.lru_cache(maxsize=None)
     def _lock_joint(self):
         """The joint whose locking leaves a 6R arm some family solves (the last joint first,
-        then the first, then the others), for the searches of non-SRS arms."""
-        errors = []
+        then the first, then the others), for the searches of non-SRS arms; where none does,
+        the last, solved by the general 6R method."""
         for j in (6, 0, 1, 2, 3, 4, 5):
             try:
-                _Locked(self, j, 0.3)
+                _Locked(self, j, 0.3, families_only=True)
                 return j
-            except ValueError as e:
-                errors.append(f"joint {j}: {str(e).splitlines()[0]}")
-        raise ValueError("no joint of this 7R arm, locked, leaves a 6R arm a registered family "
-                         "solves:\n" + "\n".join(errors))
+            except ValueError:
+                pass
+        return 6
 
     def ik_closest(self, *pose, q_seed, metric="l2", weights=None, sew=None):
         """The solution within the limits nearest q_seed, over the whole self-motion: one pose
