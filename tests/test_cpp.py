@@ -1,5 +1,6 @@
-"""The C++ side: the core's own tests (float and double, no heap, NaN) under ASan and UBSan,
-and a consumer project that finds the installed CMake package and includes <geoik/geoik.hpp>."""
+"""The C++ side: the core's own tests (float and double, no heap, NaN) under ASan and UBSan
+(all but the general 6R solver's float program: tests/cpp/CMakeLists.txt says why), and a
+consumer project that finds the installed CMake package and includes <geoik/geoik.hpp>."""
 
 import os
 import shutil

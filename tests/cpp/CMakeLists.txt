@@ -8,8 +8,16 @@ add_executable(geoik_test_general_6r_float test_general_6r_float.cpp)
 set(GEOIK_TESTS geoik_test_core geoik_test_general_6r geoik_test_general_6r_float)
 if(GEOIK_SANITIZE)
   # Any report is an error: UBSan must not recover, so ctest sees a failing exit code.
-  set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
-      -fno-omit-frame-pointer)
+  # UBSan's null and vptr checks are left out: they instrument every member call of Eigen's
+  # expression templates (a fifth of test_core.cpp's compile time, 223 s against 171 s with
+  # both sanitizers here), ASan reports a load through a null pointer itself, and no class
+  # here is polymorphic. Alignment, bounds, shifts, overflow and the rest stay.
+  set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=null,vptr
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # The general 6R solver in float is the double program's code with another scalar (fixed
+  # sizes, no lanes): what it adds is float's precision, so it is built without the
+  # sanitizers, a third of their compile time (68 s against 223 s for test_core.cpp).
+  set(GEOIK_UNSANITIZED geoik_test_general_6r_float)
 endif()
 foreach(test ${GEOIK_TESTS})
   target_link_libraries(${test} PRIVATE geoik::geoik)
@@ -25,7 +33,7 @@ foreach(test ${GEOIK_TESTS})
     target_compile_options(${test} PRIVATE -Wno-error=uninitialized
                            -Wno-error=maybe-uninitialized)
   endif()
-  if(GEOIK_SANITIZE)
+  if(GEOIK_SANITIZE AND NOT test IN_LIST GEOIK_UNSANITIZED)
     target_compile_options(${test} PRIVATE ${GEOIK_SANITIZE_FLAGS})
     target_link_options(${test} PRIVATE ${GEOIK_SANITIZE_FLAGS})
   endif()
