@@ -1,5 +1,6 @@
-// geoik_test_general_6r: the general 6R solver (general_6r.hpp) in double: random arms, the
-// 16-solution arm of tests/test_general_6r.py, no heap, a UR arm by the loop formulation.
+// geoik_test_general_6r: the general 6R solver (general_6r.hpp) in double: its eigenvalues
+// and null vectors on matrices whose answers are known, random arms, the 16-solution arm of
+// tests/test_general_6r.py, no heap, a UR arm by the loop formulation.
 // Its float twin is test_general_6r_float.cpp (each instantiation of the 24x24 eigenproblem
 // is minutes of compile time: two files build on two cores).
 #include <geoik/general_6r.hpp>
@@ -11,6 +12,95 @@
 
 namespace geoik {
 namespace {
+
+using Mat24 = Eigen::Matrix<double, 24, 24>;
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+/// The largest distance from an eigenvalue of `want` to the nearest of `got`, each once.
+template <int N>
+double eigen_gap(std::array<std::complex<double>, N> want, std::array<std::complex<double>, N> got) {
+  double worst = 0;
+  for (int i = 0; i < N; ++i) {
+    int k = 0;
+    for (int j = 1; j < N; ++j)
+      if (std::abs(got[j] - want[i]) < std::abs(got[k] - want[i])) k = j;
+    worst = std::max(worst, std::abs(got[k] - want[i]));
+    got[k] = std::complex<double>(1e300, 0);  // matched
+  }
+  return worst;
+}
+
+/// eigenvalues<24>: A = S D S^-1 with D of real entries and 2x2 blocks [[a, b], [-b, a]]
+/// (eigenvalues a +- ib), S = L U with unit triangular factors (S^-1 by two triangular
+/// solves); the 24th roots of unity (a cyclic shift, on which the plain double shift stalls
+/// and the exceptional one is needed); the zero matrix. No heap.
+void test_eigenvalues() {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst = 0;
+  bool converged = true;
+  for (int t = 0; t < 200; ++t) {
+    Mat24 L = Mat24::Identity(), U = Mat24::Identity(), D = Mat24::Zero();
+    for (int i = 0; i < 24; ++i)
+      for (int j = 0; j < i; ++j) L(i, j) = 0.3 * N(rng), U(j, i) = 0.3 * N(rng);
+    std::array<std::complex<double>, 24> want, got;
+    const int n_real = t % 25;  // 0 to 24 real eigenvalues, the rest in pairs
+    int i = 0;
+    for (; i < n_real; ++i) want[i] = D(i, i) = N(rng);
+    for (; i + 1 < 24; i += 2) {
+      const double a = N(rng), b = N(rng);
+      D(i, i) = D(i + 1, i + 1) = a, D(i, i + 1) = b, D(i + 1, i) = -b;
+      want[i] = {a, b}, want[i + 1] = {a, -b};
+    }
+    for (; i < 24; ++i) want[i] = D(i, i) = N(rng);
+    const Mat24 S = L * U;
+    const Mat24 S_inv = U.triangularView<Eigen::UnitUpper>().solve(
+        L.triangularView<Eigen::UnitLower>().solve(Mat24::Identity()));
+    const Mat24 A = S * D * S_inv;
+    Eigen::internal::set_is_malloc_allowed(false);
+    converged = converged && eigenvalues<24>(A, got);
+    Eigen::internal::set_is_malloc_allowed(true);
+    worst = std::max(worst, eigen_gap<24>(want, got) / A.norm());
+  }
+  CHECK(converged, "QR iteration converged on every matrix");
+  CHECK(worst < 1e-10, "eigenvalues within %g of the matrix norm", worst);
+  Mat24 C = Mat24::Zero();
+  std::array<std::complex<double>, 24> roots, got;
+  for (int i = 0; i < 24; ++i) {
+    C((i + 1) % 24, i) = 1;
+    roots[i] = std::polar(1.0, 2 * 3.141592653589793 * i / 24);
+  }
+  CHECK(eigenvalues<24>(C, got) && eigen_gap<24>(roots, got) < 1e-12, "24th roots of unity");
+  roots.fill(0.0);
+  CHECK(eigenvalues<24>(Mat24::Zero(), got) && eigen_gap<24>(roots, got) == 0, "zero matrix");
+}
+
+/// full_pivot<12>: the null vector of a rank-11 matrix (A x = 0 to rounding, the 11th pivot
+/// not small) and, for a rank-10 matrix, the 11th pivot small: two null vectors.
+void test_null_vector() {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst = 0, rank_11 = 1e300, rank_10 = 0;
+  for (int t = 0; t < 200; ++t) {
+    Mat12 A;
+    for (int i = 0; i < 12; ++i)
+      for (int j = 0; j < 12; ++j) A(i, j) = N(rng);
+    const int k = t % 12, m = (t + 1) % 12;  // columns made combinations of the others
+    A.col(k) = A.col((t + 3) % 12) * N(rng) + A.col((t + 5) % 12) * N(rng);  // rank 11
+    FullPivot<double, 12> f = full_pivot<12, double>(A);
+    double x[12];
+    f.null_vector(x);
+    const Eigen::Matrix<double, 12, 1> v = Eigen::Map<Eigen::Matrix<double, 12, 1>>(x);
+    worst = std::max(worst, (A * v).norm() / (A.norm() * v.norm()));
+    rank_11 = std::min(rank_11, std::abs(f.pivot(10) / f.pivot(0)));
+    A.col(m) = A.col((t + 7) % 12) * N(rng) + A.col((t + 9) % 12) * N(rng);  // rank 10
+    f = full_pivot<12, double>(A);
+    rank_10 = std::max(rank_10, std::abs(f.pivot(10) / f.pivot(0)));
+  }
+  CHECK(worst < 1e-14, "|A x| / (|A| |x|) = %g", worst);
+  CHECK(rank_11 > 1e-6 && rank_10 < 1e-14, "pivot 11 over pivot 1: rank 11 >= %g, rank 10 <= %g",
+        rank_11, rank_10);
+}
 
 void test_random_arms() {
   std::mt19937 rng(5);
@@ -83,6 +173,8 @@ void test_ur_by_the_loop() {
 }  // namespace geoik
 
 int main() {
+  geoik::test_eigenvalues();
+  geoik::test_null_vector();
   geoik::test_random_arms();
   geoik::test_sixteen();
   geoik::test_ur_by_the_loop();

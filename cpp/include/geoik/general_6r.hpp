@@ -11,24 +11,26 @@
 /// null space leaves 6 equations in the 9 (q4, q5) products, linear in (cos q3, sin q3); half
 /// angles x = tan((q - t)/2) and the same equations times x4 give Sigma(x3) = S0 + S1 x3 +
 /// S2 x3^2 (12x12), singular at each solution. Its 24x24 companion matrix's real eigenvalues
-/// are the x3 (8 of the 24 are always +-i, deflated first: 16x16 left), Sigma(x3)'s null
-/// vector the (x4, x5), a least-squares solve the (q1, q2), the orientation q6; `refine`
-/// takes each to the exact kinematics.
+/// are the x3 (8 of the 24 are always +-i, dropped with the other non-real ones; eigenvalues.hpp),
+/// Sigma(x3)'s null vector the (x4, x5) (null_vector.hpp), a least-squares solve the (q1, q2),
+/// the orientation q6; `refine` takes each to the exact kinematics.
 /// A special pair (1, 2) (parallel or meeting axes) makes the pencil singular: the chain is
 /// then read from the tool back, or its loop closed the other way (General6R). Fixed sizes
 /// throughout: no heap.
 #pragma once
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <limits>
 
+#include "geoik/eigenvalues.hpp"
 #include "geoik/family.hpp"
 #include "geoik/kinematics.hpp"
+#include "geoik/null_vector.hpp"
 #include "geoik/refine.hpp"
 #include "geoik/rot.hpp"
 
@@ -187,17 +189,20 @@ template <typename T> class General6R {
     }
     out.degenerate = !clean;
     const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
-    for (int k = 0; k < n && out.count < 16; ++k) {
+    for (int k = 0; k < n; ++k) {
       const Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
       const T err = std::max(r.position_error / size_, r.orientation_error);
       if (!(err <= accept)) continue;
-      bool seen = false;
-      for (int i = 0; i < out.count && !seen; ++i)
-        seen = (out.q[i] - r.q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); })
-                   .maxCoeff() < distinct;
-      if (seen) continue;
-      out.q[out.count] = r.q;
-      out.residual[out.count++] = err;
+      int seen = -1;  // a solution found before: the more accurate of the two is kept
+      for (int i = 0; i < out.count && seen < 0; ++i)
+        if ((out.q[i] - r.q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff() <
+            distinct)
+          seen = i;
+      const int i = seen >= 0 ? seen : out.count;
+      if (i == 16 || (seen >= 0 && !(err < out.residual[i]))) continue;
+      out.q[i] = r.q;
+      out.residual[i] = err;
+      out.count += seen < 0;
     }
     if (out.count == 0) least_squares(R, p, out);
     sort(out);
@@ -400,18 +405,13 @@ template <typename T> class General6R {
     // below with every other non-real pair). Deflating +-i first (a 16x16 Schur) measured no
     // faster (69 against 71 us) and cost two more fixed-size decompositions to compile.
     std::array<std::complex<T>, 24> lams;
-    int n_lam = 0;
-    {
-      const Eigen::EigenSolver<Mat24> es(M, false);
-      if (es.info() != Eigen::Success) {
-        cond = inf;
-        return 0;
-      }
-      for (int k = 0; k < 24; ++k) lams[n_lam++] = es.eigenvalues()[k];
+    if (!eigenvalues<24>(M, lams)) {
+      cond = inf;
+      return 0;
     }
     const Vec3<T> v6 = perpendicular(H.col(5));
     int n = 0;
-    for (int k = 0; k < n_lam; ++k) {
+    for (int k = 0; k < 24; ++k) {
       const std::complex<T> lam = lams[k];
       if (relaxed ? std::abs(std::abs(lam.imag()) - T(1)) + std::abs(lam.real()) < T(1e-6)
                   : !(std::abs(lam.imag()) <= imag_tol * (T(1) + std::abs(lam))))
@@ -419,18 +419,11 @@ template <typename T> class General6R {
       const T x3 = lam.real(), w3 = T(1) / (T(1) + x3 * x3);
       // Sigma(x3)'s null vector from its full-pivot LU: U w = 0 with w's last entry 1.
       const Mat12 Sx = (best[0] * w3 + best[1] * (x3 * w3) + best[2] * (x3 * x3 * w3)).eval();
-      const Eigen::FullPivLU<Mat12> flu(Sx);
-      const Mat12& U = flu.matrixLU();
+      const FullPivot<T, 12> U = full_pivot<12, T>(Sx);
       // Two null vectors (two solutions with this x3): the one below mixes them.
-      if (std::abs(U(10, 10)) <= shared_root * std::abs(U(0, 0))) shared = true;
-      Eigen::Matrix<T, 12, 1> wv;
-      wv[11] = T(1);
-      for (int i = 10; i >= 0; --i) {
-        T acc = U(i, 11);
-        for (int j = i + 1; j < 11; ++j) acc += U(i, j) * wv[j];
-        wv[i] = U(i, i) != T(0) ? -acc / U(i, i) : T(0);
-      }
-      const Eigen::Matrix<T, 12, 1> v = flu.permutationQ() * wv;
+      if (std::abs(U.pivot(10)) <= shared_root * std::abs(U.pivot(0))) shared = true;
+      T v[12];
+      U.null_vector(v);
       int big = 0;
       for (int i = 1; i < 12; ++i)
         if (std::abs(v[i]) > std::abs(v[big])) big = i;
