@@ -33,10 +33,15 @@ elif [ -n "${1:-}" ] && [ "$1" != evaluate ]; then
 fi
 export CMAKE_BUILD_PARALLEL_LEVEL="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 
+# The benchmark builds beside pip (measured here the same day: the set-up 461 s so, 535 s with
+# the benchmark after pip).
+cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DGEOIK_BUILD_BENCH=ON \
+  -DGEOIK_INSTALL=OFF -DGEOIK_NATIVE="$GEOIK_NATIVE" >/dev/null
+cmake --build build/bench --target geoik_bench -j 2 >build/bench/build.log 2>&1 &
+bench=$!
+
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q ".[test]"
 
-cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DGEOIK_BUILD_BENCH=ON \
-  -DGEOIK_INSTALL=OFF -DGEOIK_NATIVE="$GEOIK_NATIVE" >/dev/null
-cmake --build build/bench --target geoik_bench -j 2 >/dev/null
+wait "$bench" || { cat build/bench/build.log >&2; exit 1; }

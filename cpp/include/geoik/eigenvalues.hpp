@@ -2,8 +2,9 @@
 /// reduction to upper Hessenberg form, then Francis' implicit double-shift QR iteration
 /// (Golub and Van Loan, Matrix Computations, 4th ed., Algorithms 7.4.2 and 7.5.2). Only the
 /// eigenvalues are wanted, so each QR sweep updates the unreduced diagonal block alone, not
-/// the whole Schur form: about half the work of Eigen's RealSchur, and plain loops over a
-/// fixed array, which compile in a fraction of its time. No heap.
+/// the whole Schur form as Eigen's RealSchur does, in plain loops over a fixed array (the
+/// general 6R solver's timing program compiled in 92 s of CPU with it, 136 s with Eigen's
+/// EigenSolver and FullPivLU). No heap.
 #pragma once
 
 #include <algorithm>

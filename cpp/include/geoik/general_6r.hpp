@@ -147,7 +147,7 @@ template <typename T> class General6R {
   static constexpr T imag_tol = std::max(T(1e-5), T(3e4) * eps);
   static constexpr T accept = std::max(T(1e-9), T(1e4) * eps);      // a refined candidate's error
   static constexpr T distinct = std::max(T(1e-7), T(3e4) * eps);    // rad: one solution
-  // Sigma(x3)'s second-smallest LU pivot over its largest below this: two null vectors
+  // Sigma(x3)'s next-to-last pivot over its first below this: two null vectors
   static constexpr T shared_root = std::max(T(1e-9), T(1e3) * eps);
 
   explicit General6R(const Kinematics<T>& kin)

@@ -1,7 +1,7 @@
 /// The null vector of a (numerically) singular square matrix of fixed size: Gaussian
-/// elimination with complete pivoting leaves U with |u_00| >= |u_11| >= ... >= |u_NN|, so the
-/// last pivot is the one the singularity makes small, and the one before it says whether the
-/// null space has a second dimension. No heap.
+/// elimination with complete pivoting takes each pivot as the largest entry left, so the last
+/// pivot is the one the singularity makes small, and the one before it says whether the null
+/// space has a second dimension. No heap.
 #pragma once
 
 #include <cmath>
@@ -14,7 +14,7 @@ template <typename T, int N> struct FullPivot {
   T u[N][N];
   int col[N];
 
-  /// Pivot k of U (decreasing in magnitude).
+  /// Pivot k of U.
   T pivot(int k) const { return u[k][k]; }
 
   /// The vector x with U Q^-1 x = 0 and x = Q w, w's last entry 1 (back substitution through
