@@ -31,21 +31,22 @@ template <typename T, int K> bool reflector(const T (&x)[K], T (&w)[K], T& beta)
   return true;
 }
 
-/// a <- P a on rows r0..r0+K-1, columns c0..c1; then a <- a P on those columns, rows
-/// i0..i1 (P = I - beta w w^T).
+/// a <- P a on rows r0..r0+len-1, columns c0..c1; then a <- a P on those columns, rows
+/// i0..i1 (P = I - beta w w^T, w's first len entries).
 template <typename T, int N, int K>
-void reflect(T (&a)[N][N], const T (&w)[K], T beta, int r0, int c0, int c1, int i0, int i1) {
+void reflect(T (&a)[N][N], const T (&w)[K], T beta, int r0, int c0, int c1, int i0, int i1,
+             int len = K) {
   for (int j = c0; j <= c1; ++j) {
     T f = T(0);
-    for (int i = 0; i < K; ++i) f += w[i] * a[r0 + i][j];
+    for (int i = 0; i < len; ++i) f += w[i] * a[r0 + i][j];
     f *= beta;
-    for (int i = 0; i < K; ++i) a[r0 + i][j] -= f * w[i];
+    for (int i = 0; i < len; ++i) a[r0 + i][j] -= f * w[i];
   }
   for (int i = i0; i <= i1; ++i) {
     T f = T(0);
-    for (int j = 0; j < K; ++j) f += a[i][r0 + j] * w[j];
+    for (int j = 0; j < len; ++j) f += a[i][r0 + j] * w[j];
     f *= beta;
-    for (int j = 0; j < K; ++j) a[i][r0 + j] -= f * w[j];
+    for (int j = 0; j < len; ++j) a[i][r0 + j] -= f * w[j];
   }
 }
 
@@ -84,18 +85,7 @@ bool eigenvalues(const Matrix& A, std::array<std::complex<T>, N>& lambda) {
     const int m = N - 1 - k;  // entries k+1..N-1
     for (int i = 0; i < N - 1; ++i) x[i] = i < m ? a[k + 1 + i][k] : T(0);
     if (!detail::reflector(x, w, beta)) continue;
-    for (int j = k; j < N; ++j) {  // rows k+1..N-1 from the left
-      T f = T(0);
-      for (int i = 0; i < m; ++i) f += w[i] * a[k + 1 + i][j];
-      f *= beta;
-      for (int i = 0; i < m; ++i) a[k + 1 + i][j] -= f * w[i];
-    }
-    for (int i = 0; i < N; ++i) {  // columns k+1..N-1 from the right
-      T f = T(0);
-      for (int j = 0; j < m; ++j) f += a[i][k + 1 + j] * w[j];
-      f *= beta;
-      for (int j = 0; j < m; ++j) a[i][k + 1 + j] -= f * w[j];
-    }
+    detail::reflect(a, w, beta, k + 1, k, N - 1, 0, N - 1, m);  // rows, then columns k+1..N-1
     for (int i = k + 2; i < N; ++i) a[i][k] = T(0);
   }
   const T eps = std::numeric_limits<T>::epsilon();

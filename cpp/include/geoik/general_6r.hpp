@@ -198,10 +198,10 @@ template <typename T> class General6R {
         if ((out.q[i] - r.q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff() <
             distinct)
           seen = i;
-      const int i = seen >= 0 ? seen : out.count;
-      if (i == 16 || (seen >= 0 && !(err < out.residual[i]))) continue;
-      out.q[i] = r.q;
-      out.residual[i] = err;
+      const int slot = seen >= 0 ? seen : out.count;
+      if (slot == 16 || (seen >= 0 && !(err < out.residual[slot]))) continue;
+      out.q[slot] = r.q;
+      out.residual[slot] = err;
       out.count += seen < 0;
     }
     if (out.count == 0) least_squares(R, p, out);
