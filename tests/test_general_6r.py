@@ -332,6 +332,38 @@ def test_compiled_solves_the_crx_whose_pairs_meet_at_both_ends():
             assert s.count == len(multistart(ref_kin, R, p, n_seeds=2000))
 
 
+# FANUC CRX-10iA poses on which a C++ sweep of 10^5 uniform q once lost the generating q or
+# one solution of a close pair (docs/general_6r.md, "Close and shared roots"), with the
+# count of an independent method: plain Newton (least-squares steps, 80 of them) from 1500
+# to 3000 random starts, distinct at 1e-7 rad.
+CRX_HARD_POSES = [
+    # next to a fold: J's smallest singular value 6e-8, a second solution 2e-3 rad away
+    ((-1.4785512947757737, 1.3983081783665001, -1.5704290241164873, -0.25406025636354224,
+      -1.3952076436757541, -0.50195507022442321), 12),
+    # four pairs of solutions whose q2 (the loop formulation's x3) differ by 2e-7 to 2e-6
+    ((-0.0040571763053220437, -0.39274928688806882, -2.598959252248433,
+      0.20851981435639269, 1.4384013977946788, -0.44407816076733186), 8),
+    # Sigma(x3) has three small pivots at every root, close pairs turn complex
+    ((-1.1195319376962383, 2.2260028837875749, -1.1169673160114169, -1.6761830421318276,
+      2.9256333606982734, 1.6961820944248127), 8),
+    # a fold's pair 2e-5 apart, J's smallest singular value 8e-7: one solution, not two
+    # refined points 1e-7 apart
+    ((-1.5119978051707887, -1.4536054170594241, -1.2172519848662302, 2.5426360395250911,
+      1.3426029411728051, 0.43964799097615093), 12),
+]
+
+
+@pytest.mark.parametrize("q, count", CRX_HARD_POSES)
+def test_compiled_crx_close_roots_and_folds(q, count):
+    import geoik
+    kin = geoik.robot("fanuc_crx10ia").kin
+    q = np.array(q)
+    R, p = geoik.fwdkin(kin, q)
+    s = geoik.General6RSolver(kin).ik(R, p)
+    assert s.count == count and contains(s.q, q, 1e-9)
+    check_solutions(ref.Kinematics(kin.H, kin.P, kin.R_6T), R, p, s.q)
+
+
 def test_compiled_least_squares_beyond_reach():
     """A pose past the reach has no solution: one least-squares row whose residual is its
     own pose error, no worse than the best that Levenberg-Marquardt reaches from 200 random

@@ -76,11 +76,12 @@ void test_eigenvalues() {
 }
 
 /// full_pivot<12>: the null vector of a rank-11 matrix (A x = 0 to rounding, the 11th pivot
-/// not small) and, for a rank-10 matrix, the 11th pivot small: two null vectors.
+/// not small) and, for a rank-10 matrix, the 11th pivot small and both basis vectors of its
+/// null space null.
 void test_null_vector() {
   std::mt19937 rng(13);
   std::normal_distribution<double> N(0.0, 1.0);
-  double worst = 0, rank_11 = 1e300, rank_10 = 0;
+  double worst = 0, worst_10 = 0, rank_11 = 1e300, rank_10 = 0;
   for (int t = 0; t < 200; ++t) {
     Mat12 A;
     for (int i = 0; i < 12; ++i)
@@ -96,10 +97,52 @@ void test_null_vector() {
     A.col(m) = A.col((t + 7) % 12) * N(rng) + A.col((t + 9) % 12) * N(rng);  // rank 10
     f = full_pivot<12, double>(A);
     rank_10 = std::max(rank_10, std::abs(f.pivot(10) / f.pivot(0)));
+    for (int j = 10; j < 12; ++j) {  // a basis of the two-dimensional null space
+      f.null_vector(x, 10, j);
+      const Eigen::Matrix<double, 12, 1> n = Eigen::Map<Eigen::Matrix<double, 12, 1>>(x);
+      worst_10 = std::max(worst_10, (A * n).norm() / (A.norm() * n.norm()));
+    }
   }
   CHECK(worst < 1e-14, "|A x| / (|A| |x|) = %g", worst);
+  CHECK(worst_10 < 1e-14, "rank 10: |A n| / (|A| |n|) = %g", worst_10);
   CHECK(rank_11 > 1e-6 && rank_10 < 1e-14, "pivot 11 over pivot 1: rank 11 >= %g, rank 10 <= %g",
         rank_11, rank_10);
+}
+
+/// rank_one_members: two solutions' monomial vectors (x4^i x5^j) from a random basis of their
+/// span, each recovered (the sine of its angle to the nearest member: 4e-10 at worst here,
+/// where two solutions are close).
+void test_rank_one_members() {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst = 0;
+  int two = 0;
+  for (int t = 0; t < 200; ++t) {
+    double v[2][12], n1[12], n2[12], w[2][12];
+    for (auto& vs : v) {
+      const double x4 = N(rng), x5 = N(rng);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) vs[3 * i + j] = std::pow(x4, i) * std::pow(x5, j);
+    }
+    const double a = N(rng), b = N(rng), c = N(rng), d = N(rng);
+    for (int i = 0; i < 12; ++i) {
+      n1[i] = a * v[0][i] + b * v[1][i];
+      n2[i] = c * v[0][i] + d * v[1][i];
+    }
+    const int m = general_6r_detail::rank_one_members(n1, n2, w);
+    two += m == 2;
+    for (const auto& vs : v) {
+      const Eigen::Map<const Eigen::Matrix<double, 12, 1>> x(vs);
+      double sine = 1;
+      for (int r = 0; r < m; ++r) {
+        const Eigen::Matrix<double, 12, 1> y =
+            Eigen::Map<const Eigen::Matrix<double, 12, 1>>(w[r]).normalized();
+        sine = std::min(sine, (x - x.dot(y) * y).norm() / x.norm());
+      }
+      worst = std::max(worst, sine);
+    }
+  }
+  CHECK(two == 200 && worst < 1e-8, "two members on %d of 200 spans; worst sine %g", two, worst);
 }
 
 void test_random_arms() {
@@ -175,6 +218,7 @@ void test_ur_by_the_loop() {
 int main() {
   geoik::test_eigenvalues();
   geoik::test_null_vector();
+  geoik::test_rank_one_members();
   geoik::test_random_arms();
   geoik::test_sixteen();
   geoik::test_ur_by_the_loop();

@@ -12,8 +12,10 @@
 /// angles x = tan((q - t)/2) and the same equations times x4 give Sigma(x3) = S0 + S1 x3 +
 /// S2 x3^2 (12x12), singular at each solution. Its 24x24 companion matrix's real eigenvalues
 /// are the x3 (8 of the 24 are always +-i, dropped with the other non-real ones; eigenvalues.hpp),
-/// Sigma(x3)'s null vector the (x4, x5) (null_vector.hpp), a least-squares solve the (q1, q2),
-/// the orientation q6; `refine` takes each to the exact kinematics.
+/// Sigma(x3)'s null vector the (x4, x5) (null_vector.hpp; for two solutions with the same or
+/// nearly the same x3, the rank-one members of its two-dimensional null space), a least-squares
+/// solve the (q1, q2), the orientation q6; `refine` takes each to the exact kinematics, Newton
+/// (`polish`) where a singular configuration near by leaves it short.
 /// A special pair (1, 2) (parallel or meeting axes) makes the pencil singular: the chain is
 /// then read from the tool back, or its loop closed the other way (General6R). Fixed sizes
 /// throughout: no heap.
@@ -119,6 +121,97 @@ template <typename T> T ratio_angle(const T* num, const T* den, int n, T t) {
   return t + T(2) * std::atan2(num[best], den[best]);
 }
 
+/// The members a n1 + b n2 of a two-dimensional null space whose 4x3 table (entry 3 i + j) has
+/// rank one, as a solution's monomials x4^i x5^j have: each of the table's 18 2x2 minors is a
+/// quadratic form in (a, b) vanishing at both, and (a : b) are the roots of their dominant
+/// direction (power iteration on the sum of their outer products, from the largest), in the
+/// homogeneous form that needs no division. Returns how many: 2, or 1 (n1) where every minor
+/// vanishes.
+template <typename T> int rank_one_members(const T (&n1)[12], const T (&n2)[12], T (&v)[2][12]) {
+  T c[3] = {T(0), T(0), T(0)}, big = T(-1), M[3][3] = {};
+  for (int i = 0; i < 4; ++i)
+    for (int k = i + 1; k < 4; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int l = j + 1; l < 3; ++l) {  // rows i, k, columns j, l: [[p, q], [r, s]]
+          const T p1 = n1[3 * i + j], q1 = n1[3 * i + l], r1 = n1[3 * k + j], s1 = n1[3 * k + l];
+          const T p2 = n2[3 * i + j], q2 = n2[3 * i + l], r2 = n2[3 * k + j], s2 = n2[3 * k + l];
+          const T d[3] = {p1 * s1 - q1 * r1, p1 * s2 + p2 * s1 - q1 * r2 - q2 * r1,
+                          p2 * s2 - q2 * r2};  // of a^2, a b, b^2
+          const T w = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          if (w > big) big = w, c[0] = d[0], c[1] = d[1], c[2] = d[2];
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) M[a][b] += d[a] * d[b];
+        }
+  if (!(big > T(0))) {
+    for (int i = 0; i < 12; ++i) v[0][i] = n1[i];
+    return 1;
+  }
+  for (int it = 0; it < 30; ++it) {  // c: the minors' dominant direction
+    T u[3], norm = T(0);
+    for (int a = 0; a < 3; ++a) {
+      u[a] = M[a][0] * c[0] + M[a][1] * c[1] + M[a][2] * c[2];
+      norm += u[a] * u[a];
+    }
+    norm = std::sqrt(norm);
+    if (!(norm > T(0))) break;
+    for (int a = 0; a < 3; ++a) c[a] = u[a] / norm;
+  }
+  // c0 a^2 + c1 a b + c2 b^2 = 0 at (a, b) = (h, c0) and (c2, h), h = -(c1 + sign(c1) sqrt(D)) / 2
+  // (a negative discriminant D is rounding: the two meet)
+  const T D = std::sqrt(std::max(T(0), c[1] * c[1] - T(4) * c[0] * c[2]));
+  const T h = -(c[1] + (c[1] < T(0) ? -D : D)) / T(2);
+  const T ab[2][2] = {{h, c[0]}, {c[2], h}};
+  int m = 0;
+  for (int r = 0; r < 2; ++r) {
+    if (ab[r][0] == T(0) && ab[r][1] == T(0)) continue;
+    for (int i = 0; i < 12; ++i) v[m][i] = ab[r][0] * n1[i] + ab[r][1] * n2[i];
+    ++m;
+  }
+  return m;
+}
+
+/// Newton steps J dq = e on the exact kinematics (J's LU with partial pivoting) from r, at most
+/// `steps`, the best iterate kept, until one meets the tolerances (or all `steps` with
+/// past_tolerance, to sharpen a point next to a fold). refine's normal equations
+/// square J's condition number and damp by at least 1e-12, so next to a fold (two solutions
+/// about to meet: J's smallest singular value 6e-8 on a CRX-10iA pose, the pair 2e-3 rad
+/// apart) its steps stall 1e-4 rad short at a pose error of 5e-12; plain Newton on J itself
+/// keeps the last digits, though its first step there may not lower the error (so no step is
+/// refused for that).
+template <typename T>
+Refinement<T> polish(const Kinematics<T>& kin, const Mat3<T>& R, const Vec3<T>& p,
+                     Refinement<T> r, T tol_p, T tol_R, T size, int steps,
+                     bool past_tolerance = false) {
+  const T unit = T(1) / size;
+  Eigen::Matrix<T, 6, 1> e;  // [p_0T - p; w], positions over the size, as refine's
+  Eigen::Matrix<T, 6, 6> J;
+  const auto evaluate = [&](const Vec6<T>& x) {
+    const lanes::FramesLanes<T, T> f = lanes::frames(kin, lanes::one_lane(x));
+    std::array<lanes::Pack<T, T>, 6> w;
+    lanes::pose_error(f.tool, R, p, w);
+    for (int i = 0; i < 6; ++i) {
+      e[i] = w[i].v * (i < 3 ? unit : T(1));
+      const Vec3<T> h = lanes::vec(f.h[i]);
+      J.col(i) << unit * h.cross(lanes::vec(f.tool.p) - lanes::vec(f.o[i])), h;
+    }
+  };
+  Vec6<T> q = r.q;
+  evaluate(q);
+  for (int k = 1; k <= steps && (past_tolerance || !r.converged); ++k) {
+    q += Eigen::PartialPivLU<Eigen::Matrix<T, 6, 6>>(J).solve(e);
+    evaluate(q);
+    const T pe = e.template head<3>().norm() * size, oe = e.template tail<3>().norm();
+    if (!std::isfinite(pe + oe)) break;
+    if (std::max(pe, oe * size) < std::max(r.position_error, r.orientation_error * size)) {
+      r.q = q.unaryExpr([](T x) { return wrap_to_pi(x); });
+      r.position_error = pe, r.orientation_error = oe;
+      r.converged = pe <= tol_p && oe <= tol_R;
+    }
+    ++r.iterations;
+  }
+  return r;
+}
+
 }  // namespace general_6r_detail
 
 /// The arm's half of the elimination, built once per arm; solve() per pose.
@@ -126,12 +219,12 @@ template <typename T> T ratio_angle(const T* num, const T* den, int n, T t) {
 /// Four formulations (Form): the chain as given and read from the tool back, each also with
 /// its loop closed the other way round, joints (6, 1, 2, 3, 4, 5), so that the pose becomes
 /// the link between its joints 1 and 2. The elimination fails where the chain's joints 1 and
-/// 2 are a special pair (parallel or meeting axes), and a root x3 shared by two solutions (a
-/// spherical wrist's flip keeps q1, q2, q3) leaves Sigma(x3) a two-dimensional null space;
-/// an arm with special pairs at both ends (the UR family, the FANUC CRX, a spherical wrist)
-/// has some formulation free of both: its old pair (6, 1), which the pose sets, is general.
-/// The constructor ranks the four on poses of the arm itself; solve() takes the first clean
-/// one for each pose.
+/// 2 are a special pair (parallel or meeting axes); an arm with special pairs at both ends
+/// (the UR family, the FANUC CRX, a spherical wrist) has some formulation free of both: its
+/// old pair (6, 1), which the pose sets, is general. A root x3 shared by two solutions (a
+/// spherical wrist's flip keeps q1, q2, q3) is resolved in place; a pose whose Sigma(x3) has
+/// three small pivots at some root is ill for that formulation. The constructor ranks the four
+/// on poses of the arm itself; solve() takes the first clean one for each pose.
 template <typename T> class General6R {
  public:
   using Mat14x27 = Eigen::Matrix<T, 14, 27>;
@@ -139,6 +232,7 @@ template <typename T> class General6R {
   enum Form { as_given = 0, from_tool = 1, loop = 2, loop_from_tool = 3 };
   static constexpr T t4 = T(0.5772156649), t5 = T(-1.2020569032);  // half-angle offsets
   static constexpr int n_t3 = 4;
+  static constexpr int max_starts = 48;  // a formulation's: two from each of 24 eigenvalues
   static constexpr T eps = std::numeric_limits<T>::epsilon();
   // Past it the next formulation is tried, and past it in all the answer is flagged: random
   // arms stay below 3e6 (3000 tried); arms 1e-5 rad from a family reach 1e8 and lose roots.
@@ -147,8 +241,11 @@ template <typename T> class General6R {
   static constexpr T imag_tol = std::max(T(1e-5), T(3e4) * eps);
   static constexpr T accept = std::max(T(1e-9), T(1e4) * eps);      // a refined candidate's error
   static constexpr T distinct = std::max(T(1e-7), T(3e4) * eps);    // rad: one solution
-  // Sigma(x3)'s next-to-last pivot over its first below this: two null vectors
-  static constexpr T shared_root = std::max(T(1e-9), T(1e3) * eps);
+  // Sigma(x3)'s 11th pivot over its first below this: two solutions' x3 equal (a spherical
+  // wrist's flip keeps q1, q2, q3) or so close that one null vector would mix them (a CRX-10iA
+  // pose had four pairs 2e-7 to 2e-6 apart), so both come from its two-dimensional null space.
+  // Its 10th pivot too: nearly three null vectors, the formulation ill for the pose.
+  static constexpr T near_shared = T(1e-4);
 
   explicit General6R(const Kinematics<T>& kin)
       : kin_(kin), size_(arm_size(kin)),
@@ -166,16 +263,16 @@ template <typename T> class General6R {
 
   General6RSolutions<T> solve(const Mat3<T>& R, const Vec3<T>& p) const {
     General6RSolutions<T> out;
-    std::array<Vec6<T>, 96> start;
+    std::array<Vec6<T>, 4 * max_starts> start;
     int n = 0;
     bool clean = false;
     T best = std::numeric_limits<T>::infinity();
     for (int i = 0; i < 4 && !clean; ++i) {
       const int f = order_[i];
       T cond = T(0);
-      bool shared = false;
-      const int m = starts(forms_[f], R, p, start.data() + n, cond, shared);
-      clean = cond <= cond_limit && !shared;
+      bool ill = false;
+      const int m = starts(forms_[f], R, p, start.data() + n, cond, ill);
+      clean = cond <= cond_limit && !ill;
       if (clean) {  // this formulation alone: drop what less usable ones gave
         for (int k = 0; k < m; ++k) start[k] = start[n + k];
         n = m;
@@ -190,14 +287,32 @@ template <typename T> class General6R {
     out.degenerate = !clean;
     const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
     for (int k = 0; k < n; ++k) {
-      const Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
-      const T err = std::max(r.position_error / size_, r.orientation_error);
+      Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
+      T err = std::max(r.position_error / size_, r.orientation_error);
+      if (!r.converged && err <= T(1e-6)) {  // near a solution, short of its last digits
+        r = general_6r_detail::polish(kin_, R, p, r, tol_p, tol_R, size_, 8);
+        err = std::max(r.position_error / size_, r.orientation_error);
+      }
       if (!(err <= accept)) continue;
       int seen = -1;  // a solution found before: the more accurate of the two is kept
-      for (int i = 0; i < out.count && seen < 0; ++i)
-        if ((out.q[i] - r.q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff() <
-            distinct)
-          seen = i;
+      for (int i = 0; i < out.count && seen < 0; ++i) {
+        const auto gap = [&] {
+          return (out.q[i] - r.q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff();
+        };
+        T d = gap();
+        if (d >= distinct && d < T(1e-4)) {
+          // Next to a fold each refined point is as far from its solution as its error over
+          // J's smallest singular value (1e-13 / 8e-7 on a CRX-10iA pose): two Newton steps
+          // more on both tell one solution from two.
+          Refinement<T> o{out.q[i], out.residual[i] * size_, out.residual[i], 0, false};
+          o = general_6r_detail::polish(kin_, R, p, o, tol_p, tol_R, size_, 2, true);
+          out.q[i] = o.q, out.residual[i] = std::max(o.position_error / size_, o.orientation_error);
+          r = general_6r_detail::polish(kin_, R, p, r, tol_p, tol_R, size_, 2, true);
+          err = std::max(r.position_error / size_, r.orientation_error);
+          d = gap();
+        }
+        if (d < distinct) seen = i;
+      }
       const int slot = seen >= 0 ? seen : out.count;
       if (slot == 16 || (seen >= 0 && !(err < out.residual[slot]))) continue;
       out.q[slot] = r.q;
@@ -252,10 +367,10 @@ template <typename T> class General6R {
   /// used (its real part as x3), ranked as geoik's least-squares answers are (position over
   /// the arm's size and orientation, the larger).
   void least_squares(const Mat3<T>& R, const Vec3<T>& p, General6RSolutions<T>& out) const {
-    std::array<Vec6<T>, 24> start;
+    std::array<Vec6<T>, max_starts> start;
     T cond = T(0);
-    bool shared = false;
-    const int n = starts(forms_[out.formulation], R, p, start.data(), cond, shared, true);
+    bool ill = false;
+    const int n = starts(forms_[out.formulation], R, p, start.data(), cond, ill, true);
     const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
     T best = std::numeric_limits<T>::infinity();
     for (int k = 0; k < n; ++k) {
@@ -272,7 +387,7 @@ template <typename T> class General6R {
   /// order, so a general arm is solved as given.
   void rank_forms() {
     int score[4] = {0, 0, 0, 0};
-    std::array<Vec6<T>, 24> start;
+    std::array<Vec6<T>, max_starts> start;
     for (int t = 0; t < 6; ++t) {
       Vec6<T> q;
       for (int j = 0; j < 6; ++j) {  // a low-discrepancy spread over [-pi, pi)
@@ -282,13 +397,13 @@ template <typename T> class General6R {
       const Pose<T> X = fwdkin(kin_, q);
       for (int f = 0; f < 4; ++f) {
         T cond = T(0);
-        bool shared = false;
-        const int n = starts(forms_[f], X.R, X.p, start.data(), cond, shared);
+        bool ill = false;
+        const int n = starts(forms_[f], X.R, X.p, start.data(), cond, ill);
         bool hit = false;
         for (int k = 0; k < n && !hit; ++k)
           hit = (start[k] - q).unaryExpr([](T x) { return std::abs(wrap_to_pi(x)); }).maxCoeff() <
                 T(1e-4);
-        score[f] += cond <= cond_limit && !shared && hit;
+        score[f] += cond <= cond_limit && !ill && hit;
       }
     }
     order_ = {0, 1, 2, 3};
@@ -298,12 +413,12 @@ template <typename T> class General6R {
 
   /// The eigenproblem's candidate joint vectors (in the arm's own joint order) for the pose
   /// from formulation f; cond its leading matrix's condition estimate (inf when the
-  /// elimination is unusable); shared: some root's Sigma(x3) has two null vectors.
+  /// elimination is unusable); ill: some root's Sigma(x3) has three small pivots.
   /// relaxed: every eigenvalue but +-i, its real part as x3 (starts for least squares).
   int starts(const Formulation& f, const Mat3<T>& R_in, const Vec3<T>& p_in, Vec6<T>* out,
-             T& cond, bool& shared, bool relaxed = false) const {
+             T& cond, bool& ill, bool relaxed = false) const {
     cond = std::numeric_limits<T>::infinity();
-    shared = false;
+    ill = false;
     // The pose for f.kin (inverted for the chain from the tool back), lengths over the size.
     Mat3<T> R = R_in;
     Vec3<T> p = p_in / size_;
@@ -324,7 +439,7 @@ template <typename T> class General6R {
       R.setIdentity();
       p.setZero();
     }
-    const int n = eigen_starts(f, k, R, p, out, cond, shared, relaxed);
+    const int n = eigen_starts(f, k, R, p, out, cond, ill, relaxed);
     for (int i = 0; i < n; ++i) {
       if (f.loop) out[i] = (Vec6<T>() << out[i].template tail<5>(), out[i][0]).finished();
       if (f.reversed) out[i] = out[i].reverse().eval();
@@ -335,7 +450,7 @@ template <typename T> class General6R {
   /// The eigenproblem's starts on the chain k at the pose (R, p), k's lengths and p over the
   /// arm's size; f.L its left half's table.
   int eigen_starts(const Formulation& f, const Kinematics<T>& k, const Mat3<T>& R,
-                   const Vec3<T>& p, Vec6<T>* out, T& cond, bool& shared, bool relaxed) const {
+                   const Vec3<T>& p, Vec6<T>* out, T& cond, bool& ill, bool relaxed) const {
     using namespace general_6r_detail;
     using Mat12 = Eigen::Matrix<T, 12, 12>;
     using Mat24 = Eigen::Matrix<T, 24, 24>;
@@ -411,31 +526,20 @@ template <typename T> class General6R {
     }
     const Vec3<T> v6 = perpendicular(H.col(5));
     int n = 0;
-    for (int k = 0; k < 24; ++k) {
-      const std::complex<T> lam = lams[k];
-      if (relaxed ? std::abs(std::abs(lam.imag()) - T(1)) + std::abs(lam.real()) < T(1e-6)
-                  : !(std::abs(lam.imag()) <= imag_tol * (T(1) + std::abs(lam))))
-        continue;  // relaxed: all but the eigenvalues +-i every arm has
-      const T x3 = lam.real(), w3 = T(1) / (T(1) + x3 * x3);
-      // Sigma(x3)'s null vector from its full-pivot LU: U w = 0 with w's last entry 1.
-      const Mat12 Sx = (best[0] * w3 + best[1] * (x3 * w3) + best[2] * (x3 * x3 * w3)).eval();
-      const FullPivot<T, 12> U = full_pivot<12, T>(Sx);
-      // Two null vectors (two solutions with this x3): the one below mixes them.
-      if (std::abs(U.pivot(10)) <= shared_root * std::abs(U.pivot(0))) shared = true;
-      T v[12];
-      U.null_vector(v);
+    // The start from x3 and Sigma(x3)'s null vector v (v[3 i + j] = x4^i x5^j, up to scale).
+    const auto start = [&](T x3, const T (&v)[12]) {
       int big = 0;
       for (int i = 1; i < 12; ++i)
         if (std::abs(v[i]) > std::abs(v[big])) big = i;
       T m[12];
-      for (int i = 0; i < 12; ++i) m[i] = v[i] / v[big];  // m[3 i + j] = x4^i x5^j
-      if (!std::isfinite(m[0] + m[11])) continue;
+      for (int i = 0; i < 12; ++i) m[i] = v[i] / v[big];
+      if (!std::isfinite(m[0] + m[11])) return;
       T n4[9], d4[9], n5[8], d5[8];
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) n4[3 * i + j] = m[3 * (i + 1) + j], d4[3 * i + j] = m[3 * i + j];
+        for (int j = 0; j < 3; ++j) n4[3 * i + j] = m[3 * i + 3 + j], d4[3 * i + j] = m[3 * i + j];
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 2; ++j) n5[2 * i + j] = m[3 * i + j + 1], d5[2 * i + j] = m[3 * i + j];
-      const T q3 = t3 + T(2) * std::atan(lam.real());
+      const T q3 = t3 + T(2) * std::atan(x3);
       const T q4 = ratio_angle<T>(n4, d4, 9, t4), q5 = ratio_angle<T>(n5, d5, 8, t5);
       const Vec3<T> b3 = basis(q3), b4 = basis(q4), b5 = basis(q5);
       Eigen::Matrix<T, 27, 1> x45;
@@ -450,6 +554,30 @@ template <typename T> class General6R {
       for (int i = 0; i < 5; ++i) R_05 = R_05 * rot<T>(H.col(i), qs[i]);
       const Vec3<T> w = R_05.transpose() * (R_06 * v6);
       out[n++] << q1, q2, q3, q4, q5, std::atan2(H.col(5).dot(v6.cross(w)), v6.dot(w));
+    };
+    for (int k = 0; k < 24; ++k) {
+      const std::complex<T> lam = lams[k];
+      if (relaxed ? std::abs(std::abs(lam.imag()) - T(1)) + std::abs(lam.real()) < T(1e-6)
+                  : !(std::abs(lam.imag()) <= imag_tol * (T(1) + std::abs(lam))))
+        continue;  // relaxed: all but the eigenvalues +-i every arm has
+      const T x3 = lam.real(), w3 = T(1) / (T(1) + x3 * x3);
+      const Mat12 Sx = (best[0] * w3 + best[1] * (x3 * w3) + best[2] * (x3 * x3 * w3)).eval();
+      const FullPivot<T, 12> U = full_pivot<12, T>(Sx);
+      const T big = std::abs(U.pivot(0));
+      if (std::abs(U.pivot(9)) <= near_shared * big) ill = true;
+      T v[2][12];
+      if (std::abs(U.pivot(10)) <= near_shared * big) {
+        // Two solutions with this x3, or nearly: each from the two-dimensional null space,
+        // as a member whose monomial table has rank one.
+        U.null_vector(v[0], 10, 11);
+        U.null_vector(v[1], 10, 10);
+        T w[2][12];
+        const int m = rank_one_members(v[0], v[1], w);
+        for (int i = 0; i < m; ++i) start(x3, w[i]);
+      } else {
+        U.null_vector(v[0]);  // U w = 0, w's last entry 1
+        start(x3, v[0]);
+      }
     }
     return n;
   }

@@ -17,14 +17,16 @@ template <typename T, int N> struct FullPivot {
   /// Pivot k of U.
   T pivot(int k) const { return u[k][k]; }
 
-  /// The vector x with U Q^-1 x = 0 and x = Q w, w's last entry 1 (back substitution through
-  /// the first N - 1 pivots; a zero pivot gives a zero entry).
-  void null_vector(T (&x)[N]) const {
+  /// The vector x = Q w with the first `rank` rows of U w zero, w's entry j (>= rank) one and
+  /// its other entries past rank zero: back substitution through the first `rank` pivots (a
+  /// zero pivot gives a zero entry). The defaults give the null vector of a rank N - 1 matrix;
+  /// rank N - 2 and j = N - 1, N - 2 a basis of a two-dimensional null space.
+  void null_vector(T (&x)[N], int rank = N - 1, int j = N - 1) const {
     T w[N];
-    w[N - 1] = T(1);
-    for (int i = N - 2; i >= 0; --i) {
-      T acc = u[i][N - 1];
-      for (int j = i + 1; j < N - 1; ++j) acc += u[i][j] * w[j];
+    for (int i = rank; i < N; ++i) w[i] = T(i == j);
+    for (int i = rank - 1; i >= 0; --i) {
+      T acc = T(0);
+      for (int k = i + 1; k < N; ++k) acc += u[i][k] * w[k];
       w[i] = u[i][i] != T(0) ? -acc / u[i][i] : T(0);
     }
     for (int i = 0; i < N; ++i) x[col[i]] = w[i];
