@@ -314,6 +314,26 @@ def test_compiled_solves_a_ur_arm_by_closing_the_loop_the_other_way():
         check_solutions(kin, R, p, s.q)
 
 
+@pytest.mark.parametrize("name", ["kuka_kr6_r900", "abb_irb120", "kinova_j2s6s300"])
+def test_compiled_solves_spherical_wrists_whole(name):
+    """A spherical wrist's flip keeps q1, q2 and q3, so every x3 the eigenproblem finds is
+    shared by two solutions that share x4 as well: both come from Sigma(x3)'s two-dimensional
+    null space, as its members that are monomial tables. The count against the spherical
+    closed form (an independent method), every solution of it found."""
+    import geoik
+    robot = geoik.robot(name)
+    solver = geoik.General6RSolver(robot.kin)
+    for q in np.random.default_rng(15).uniform(-np.pi, np.pi, (60, 6)):
+        R, p = robot.fk(q)
+        s = solver.ik(R, p)
+        closed = robot.ik(R, p)
+        exact = closed.q[~closed.is_ls]
+        distinct = [x for i, x in enumerate(exact) if not contains(exact[:i], x, 1e-7)]
+        assert s.count == len(distinct) and contains(s.q, q, 1e-9)
+        assert all(contains(s.q, x, 1e-9) for x in distinct)
+        check_solutions(ref.Kinematics(robot.kin.H, robot.kin.P, robot.kin.R_6T), R, p, s.q)
+
+
 def test_compiled_solves_the_crx_whose_pairs_meet_at_both_ends():
     """The FANUC CRX-10iA (axes 1-2, 4-5 and 5-6 meet, 2-3 parallel): no family, both plain
     formulations singular; the loop formulation finds every generating q, and as many

@@ -109,27 +109,29 @@ void test_null_vector() {
         rank_11, rank_10);
 }
 
-/// rank_one_members: two solutions' monomial vectors (x4^i x5^j) from a random basis of their
-/// span, each recovered (the sine of its angle to the nearest member: 4e-10 at worst here,
-/// where two solutions are close).
-void test_rank_one_members() {
+/// monomial_members: two solutions' monomial vectors (x4^i x5^j) from a random basis of their
+/// span, each recovered to rounding (the sine of its angle to the nearest member: 4e-10 at
+/// worst, where two solutions are close); every third pair shares x4 and every third x5, as a
+/// spherical wrist's flip shares q3 (rank-one tables alone fail those: sine 0.996).
+void test_monomial_members() {
   std::mt19937 rng(17);
   std::normal_distribution<double> N(0.0, 1.0);
   double worst = 0;
   int two = 0;
   for (int t = 0; t < 200; ++t) {
     double v[2][12], n1[12], n2[12], w[2][12];
-    for (auto& vs : v) {
-      const double x4 = N(rng), x5 = N(rng);
+    double x4[2] = {N(rng), N(rng)}, x5[2] = {N(rng), N(rng)};
+    if (t % 3 == 1) x4[1] = x4[0];
+    if (t % 3 == 2) x5[1] = x5[0];
+    for (int s = 0; s < 2; ++s)
       for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 3; ++j) vs[3 * i + j] = std::pow(x4, i) * std::pow(x5, j);
-    }
+        for (int j = 0; j < 3; ++j) v[s][3 * i + j] = std::pow(x4[s], i) * std::pow(x5[s], j);
     const double a = N(rng), b = N(rng), c = N(rng), d = N(rng);
     for (int i = 0; i < 12; ++i) {
       n1[i] = a * v[0][i] + b * v[1][i];
       n2[i] = c * v[0][i] + d * v[1][i];
     }
-    const int m = general_6r_detail::rank_one_members(n1, n2, w);
+    const int m = general_6r_detail::monomial_members(n1, n2, w);
     two += m == 2;
     for (const auto& vs : v) {
       const Eigen::Map<const Eigen::Matrix<double, 12, 1>> x(vs);
@@ -218,7 +220,7 @@ void test_ur_by_the_loop() {
 int main() {
   geoik::test_eigenvalues();
   geoik::test_null_vector();
-  geoik::test_rank_one_members();
+  geoik::test_monomial_members();
   geoik::test_random_arms();
   geoik::test_sixteen();
   geoik::test_ur_by_the_loop();

@@ -13,7 +13,7 @@
 /// S2 x3^2 (12x12), singular at each solution. Its 24x24 companion matrix's real eigenvalues
 /// are the x3 (8 of the 24 are always +-i, dropped with the other non-real ones; eigenvalues.hpp),
 /// Sigma(x3)'s null vector the (x4, x5) (null_vector.hpp; for two solutions with the same or
-/// nearly the same x3, the rank-one members of its two-dimensional null space), a least-squares
+/// nearly the same x3, the monomial members of its two-dimensional null space), a least-squares
 /// solve the (q1, q2), the orientation q6; `refine` takes each to the exact kinematics, Newton
 /// (`polish`) where a singular configuration near by leaves it short.
 /// A special pair (1, 2) (parallel or meeting axes) makes the pencil singular: the chain is
@@ -121,27 +121,34 @@ template <typename T> T ratio_angle(const T* num, const T* den, int n, T t) {
   return t + T(2) * std::atan2(num[best], den[best]);
 }
 
-/// The members a n1 + b n2 of a two-dimensional null space whose 4x3 table (entry 3 i + j) has
-/// rank one, as a solution's monomials x4^i x5^j have: each of the table's 18 2x2 minors is a
-/// quadratic form in (a, b) vanishing at both, and (a : b) are the roots of their dominant
-/// direction (power iteration on the sum of their outer products, from the largest), in the
-/// homogeneous form that needs no division. Returns how many: 2, or 1 (n1) where every minor
-/// vanishes.
-template <typename T> int rank_one_members(const T (&n1)[12], const T (&n2)[12], T (&v)[2][12]) {
+/// The members a n1 + b n2 of a two-dimensional null space that are, up to scale, tables of
+/// monomials m[3 i + j] = x4^i x5^j (i < 4, j < 3), as a solution's null vector is. Each
+/// binomial relation of such a table, m[A] m[B] = m[C] m[D] (its 2x2 minors, and m(i, j)
+/// m(i+2, j) = m(i+1, j)^2 and the same along j, which tell two solutions apart that share
+/// x4 or x5: a spherical wrist's flip shares q3), is a quadratic form in (a, b) vanishing at
+/// both, and (a : b) are the roots of their dominant direction (power iteration on the sum of
+/// their outer products, from the largest), in the homogeneous form that needs no division.
+/// Returns how many: 2, or 1 (n1) where every relation vanishes.
+template <typename T>
+int monomial_members(const T (&n1)[12], const T (&n2)[12], T (&v)[2][12]) {
   T c[3] = {T(0), T(0), T(0)}, big = T(-1), M[3][3] = {};
+  const auto relation = [&](int A, int B, int C, int D) {  // m[A] m[B] - m[C] m[D]
+    const T d[3] = {n1[A] * n1[B] - n1[C] * n1[D],
+                    n1[A] * n2[B] + n2[A] * n1[B] - n1[C] * n2[D] - n2[C] * n1[D],
+                    n2[A] * n2[B] - n2[C] * n2[D]};  // of a^2, a b, b^2
+    const T w = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (w > big) big = w, c[0] = d[0], c[1] = d[1], c[2] = d[2];
+    for (int x = 0; x < 3; ++x)
+      for (int y = 0; y < 3; ++y) M[x][y] += d[x] * d[y];
+  };
+  const auto m = [](int i, int j) { return 3 * i + j; };
   for (int i = 0; i < 4; ++i)
     for (int k = i + 1; k < 4; ++k)
       for (int j = 0; j < 3; ++j)
-        for (int l = j + 1; l < 3; ++l) {  // rows i, k, columns j, l: [[p, q], [r, s]]
-          const T p1 = n1[3 * i + j], q1 = n1[3 * i + l], r1 = n1[3 * k + j], s1 = n1[3 * k + l];
-          const T p2 = n2[3 * i + j], q2 = n2[3 * i + l], r2 = n2[3 * k + j], s2 = n2[3 * k + l];
-          const T d[3] = {p1 * s1 - q1 * r1, p1 * s2 + p2 * s1 - q1 * r2 - q2 * r1,
-                          p2 * s2 - q2 * r2};  // of a^2, a b, b^2
-          const T w = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          if (w > big) big = w, c[0] = d[0], c[1] = d[1], c[2] = d[2];
-          for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) M[a][b] += d[a] * d[b];
-        }
+        for (int l = j + 1; l < 3; ++l) relation(m(i, j), m(k, l), m(i, l), m(k, j));
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) relation(m(i, j), m(i + 2, j), m(i + 1, j), m(i + 1, j));
+  for (int i = 0; i < 4; ++i) relation(m(i, 0), m(i, 2), m(i, 1), m(i, 1));
   if (!(big > T(0))) {
     for (int i = 0; i < 12; ++i) v[0][i] = n1[i];
     return 1;
@@ -161,13 +168,13 @@ template <typename T> int rank_one_members(const T (&n1)[12], const T (&n2)[12],
   const T D = std::sqrt(std::max(T(0), c[1] * c[1] - T(4) * c[0] * c[2]));
   const T h = -(c[1] + (c[1] < T(0) ? -D : D)) / T(2);
   const T ab[2][2] = {{h, c[0]}, {c[2], h}};
-  int m = 0;
+  int count = 0;
   for (int r = 0; r < 2; ++r) {
     if (ab[r][0] == T(0) && ab[r][1] == T(0)) continue;
-    for (int i = 0; i < 12; ++i) v[m][i] = ab[r][0] * n1[i] + ab[r][1] * n2[i];
-    ++m;
+    for (int i = 0; i < 12; ++i) v[count][i] = ab[r][0] * n1[i] + ab[r][1] * n2[i];
+    ++count;
   }
-  return m;
+  return count;
 }
 
 /// Newton steps J dq = e on the exact kinematics (J's LU with partial pivoting) from r, at most
@@ -568,11 +575,11 @@ template <typename T> class General6R {
       T v[2][12];
       if (std::abs(U.pivot(10)) <= near_shared * big) {
         // Two solutions with this x3, or nearly: each from the two-dimensional null space,
-        // as a member whose monomial table has rank one.
+        // as a member that is a table of monomials.
         U.null_vector(v[0], 10, 11);
         U.null_vector(v[1], 10, 10);
         T w[2][12];
-        const int m = rank_one_members(v[0], v[1], w);
+        const int m = monomial_members(v[0], v[1], w);
         for (int i = 0; i < m; ++i) start(x3, w[i]);
       } else {
         U.null_vector(v[0]);  // U w = 0, w's last entry 1
