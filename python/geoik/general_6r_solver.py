@@ -19,10 +19,11 @@ FORMULATIONS = ("as_given", "from_tool", "loop", "loop_from_tool")
 class General6RSolutions(NamedTuple):
     """The solutions of one pose: q (count, 6) rad, sorted; residual (count,) each one's pose
     error (position over the arm's size, or orientation), after refinement on the exact
-    kinematics. degenerate: no formulation's eigenproblem was well conditioned with one
-    solution per root (an arm within ~1e-5 of a special structure can be so): q holds every
-    exact solution the usable formulations gave and may miss some, so the count is not a
-    complete count. reversed: the chain used reads from the tool back. cond: the condition
+    kinematics. degenerate: no formulation's eigenproblem was well conditioned with its
+    roots told apart (Sigma(x3) nearly three null vectors at some root: next to a singular
+    configuration, or on an arm within ~1e-5 of a special structure): q holds every exact
+    solution the usable formulations gave and may miss some, so the count is not a complete
+    count. reversed: the chain used reads from the tool back. cond: the condition
     estimate of the eigenproblem's leading matrix. formulation: the chain used (FORMULATIONS).
     least_squares: no solution reaches the pose, and q's one row is the least pose error
     found (Levenberg-Marquardt from every eigenvalue), residual its error."""

@@ -42,8 +42,9 @@ namespace geoik {
 /// per arm size, rad) of the pose after refinement, its error in residual (position over arm
 /// size, or orientation, the larger). formulation: the chain the eigenproblem was set up on
 /// (General6R::Form); reversed: that chain reads from the tool back. degenerate: no
-/// formulation had a well-conditioned eigenproblem whose roots each gave one solution: q
-/// holds what every usable formulation found (each exact) and may miss solutions. cond: the
+/// formulation had a well-conditioned eigenproblem with its roots told apart (ill: Sigma(x3)
+/// nearly three null vectors at some root): q holds what every usable formulation found
+/// (each exact) and may miss solutions. cond: the
 /// leading matrix's condition number estimate (1-norm) of the formulation used. Where no
 /// solution reaches the pose, count is 1 and least_squares true: q[0] the best of Levenberg-
 /// Marquardt runs from every eigenvalue's real part (a pose past the reach has its solutions'
