@@ -21,6 +21,8 @@
 /// throughout: no heap.
 #pragma once
 
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
+
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
@@ -381,10 +383,26 @@ template <typename T> class General6R {
     const int n = starts(forms_[out.formulation], R, p, start.data(), cond, ill, true);
     const T tol_R = std::max(T(1e-13), T(4) * eps), tol_p = tol_R * size_;
     T best = std::numeric_limits<T>::infinity();
-    for (int k = 0; k < n; ++k) {
-      const Refinement<T> r = refine(kin_, R, p, start[k], tol_p, tol_R, 30, size_);
-      const T err = std::max(r.position_error / size_, r.orientation_error);
-      if (err < best) best = err, out.q[0] = r.q, out.residual[0] = err;
+    // Unreachable, each start takes about 25 steps to its least-squares minimum (16 starts a
+    // pose on the CRX-10iA): they run side by side, one per SIMD lane.
+    using Pk = lanes::Pack<T>;
+    constexpr int L = Pk::size;
+    for (int k0 = 0; k0 < n; k0 += L) {
+      alignas(64) T buf[6][L], pe[L], oe[L];
+      for (int l = 0; l < L; ++l)
+        for (int j = 0; j < 6; ++j) buf[j][l] = start[std::min(k0 + l, n - 1)][j];
+      lanes::Joints<T> q;
+      for (int j = 0; j < 6; ++j) q[j] = Pk::load(buf[j]);
+      const lanes::RefinementLanes<T, typename Pk::Packet> r =
+          lanes::refine(kin_, R, p, q, Pk::all(T(30)), tol_p, tol_R, size_);
+      for (int j = 0; j < 6; ++j) r.q[j].store(buf[j]);
+      r.position_error.store(pe), r.orientation_error.store(oe);
+      for (int l = 0; l < L && k0 + l < n; ++l) {
+        const T err = std::max(pe[l] / size_, oe[l]);
+        if (!(err < best)) continue;
+        best = err, out.residual[0] = err;
+        for (int j = 0; j < 6; ++j) out.q[0][j] = wrap_to_pi(buf[j][l]);
+      }
     }
     out.count = n > 0 && std::isfinite(best);
     out.least_squares = out.count > 0;
@@ -623,3 +641,5 @@ General6RSolutions<T> general_6r_ik(const Kinematics<T>& kin, const Mat3<T>& R, 
 }
 
 }  // namespace geoik
+
+#include "geoik/detail/warnings_pop.hpp"
