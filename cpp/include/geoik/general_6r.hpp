@@ -192,17 +192,16 @@ template <typename T>
 Refinement<T> polish(const Kinematics<T>& kin, const Mat3<T>& R, const Vec3<T>& p,
                      Refinement<T> r, T tol_p, T tol_R, T size, int steps,
                      bool past_tolerance = false) {
-  const T unit = T(1) / size;
-  Eigen::Matrix<T, 6, 1> e;  // [p_0T - p; w], positions over the size, as refine's
+  const lanes::PoseIn<T, T> target = lanes::broadcast<T, T>(R, p);
+  Eigen::Matrix<T, 6, 1> e;  // refine's error and Jacobian, positions over the size
   Eigen::Matrix<T, 6, 6> J;
   const auto evaluate = [&](const Vec6<T>& x) {
-    const lanes::FramesLanes<T, T> f = lanes::frames(kin, lanes::one_lane(x));
-    std::array<lanes::Pack<T, T>, 6> w;
-    lanes::pose_error(f.tool, R, p, w);
-    for (int i = 0; i < 6; ++i) {
-      e[i] = w[i].v * (i < 3 ? unit : T(1));
-      const Vec3<T> h = lanes::vec(f.h[i]);
-      J.col(i) << unit * h.cross(lanes::vec(f.tool.p) - lanes::vec(f.o[i])), h;
+    std::array<lanes::Pack<T, T>, 6> e1;
+    std::array<std::array<lanes::Pack<T, T>, 6>, 6> J1;
+    lanes::error_and_jacobian(kin, target, lanes::one_lane(x), T(1) / size, e1, J1);
+    for (int r = 0; r < 6; ++r) {
+      e[r] = e1[r].v;
+      for (int c = 0; c < 6; ++c) J(r, c) = J1[r][c].v;
     }
   };
   Vec6<T> q = r.q;

@@ -68,6 +68,23 @@ template <typename T, typename P> Pack<T, P> squared_norm6(const std::array<Pack
   return s;
 }
 
+/// At x: the pose error e = [p_0T - p; w] (pose_error) and the geometric Jacobian
+/// J = [h_i x (p - o_i); h_i] (J[row][column]), positions (e's and J's first three rows)
+/// times unit, so that a refinement's steps are those of an arm of size one.
+template <typename T, typename P>
+void error_and_jacobian(const Kinematics<T>& kin, const PoseIn<T, P>& target,
+                        const Joints<T, P>& x, T unit, std::array<Pack<T, P>, 6>& e,
+                        std::array<std::array<Pack<T, P>, 6>, 6>& J) {
+  const FramesLanes<T, P> f = frames(kin, x);
+  pose_error(f.tool, target, e);
+  for (int k = 0; k < 3; ++k) e[k] = e[k] * unit;
+  for (int i = 0; i < 6; ++i) {
+    const V3<T, P> v = cross(f.h[i], f.tool.p - f.o[i]);
+    J[0][i] = unit * v.x, J[1][i] = unit * v.y, J[2][i] = unit * v.z;
+    J[3][i] = f.h[i].x, J[4][i] = f.h[i].y, J[5][i] = f.h[i].z;
+  }
+}
+
 /// A mask's complement.
 template <typename T, typename P> Pack<T, P> lnot(Pack<T, P> m) {
   return less(select(m, Pack<T, P>::all(T(1)), Pack<T, P>::all(T(0))), Pack<T, P>::all(T(0.5)));
@@ -100,14 +117,7 @@ RefinementLanes<T, P> refine(const Kinematics<T>& kin, const PoseIn<T, P>& targe
   // where the iteration stops, are the same for an arm in metres and in millimetres.
   const T unit = T(1) / (size > T(0) ? size : arm_size(kin)), tol_u = tol_p * unit;
   const auto evaluate = [&](const Joints<T, P>& x, E6& e, J6& J) {
-    const FramesLanes<T, P> f = frames(kin, x);
-    pose_error(f.tool, target, e);
-    for (int k = 0; k < 3; ++k) e[k] = e[k] * unit;
-    for (int i = 0; i < 6; ++i) {
-      const V3<T, P> v = cross(f.h[i], f.tool.p - f.o[i]);
-      J[0][i] = unit * v.x, J[1][i] = unit * v.y, J[2][i] = unit * v.z;
-      J[3][i] = f.h[i].x, J[4][i] = f.h[i].y, J[5][i] = f.h[i].z;
-    }
+    error_and_jacobian(kin, target, x, unit, e, J);
   };
   const auto done = [&](const E6& e) {
     const Pk p2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
