@@ -140,6 +140,40 @@ def test_ik_closest_at_the_wrist_singularity_finds_the_seed_configuration():
     assert np.abs(p - s.p).max() < 1e-12 and np.abs(R - s.R).max() < 1e-12
 
 
+@pytest.mark.parametrize("metric", ["l1", "l2", "linf"])
+def test_ik_closest_at_the_wrist_singularity_against_a_dense_sweep(metric):
+    # Each wrist-singular family swept densely in q14 = q2 + q3 + q4 (20001 values around
+    # the circle, every member's pose checked), the non-singular solutions' variants beside
+    # them: ik_closest's answer is no farther from the seed than the sweep's best. The
+    # search it replaced (golden sections within 0.5 rad of a start) answered farther on 45
+    # to 70 of 200 such poses with seeds within the limits, by up to 3.3 rad.
+    from geoik import ur_family, wrist
+    robot = geoik.robot("ur5e")
+    rng = np.random.default_rng(35)
+    s = posesets.wrist(robot, 12, rng)
+    seeds = rng.uniform(robot.limits[:, 0], robot.limits[:, 1], (12, 6))
+    choice = robot.ik_closest(s.R, s.p, q_seed=seeds, metric=metric)
+    sweep = np.linspace(-np.pi, np.pi, 20001)
+    for i in range(12):
+        sol = robot.ik(s.R[i], s.p[i])
+        exact = sol.q[~sol.is_ls]
+        singular = np.abs(ur_family.measures(robot.nominal, exact)[0]) <= 1e-6
+        members = [exact[~singular]]
+        for q_ref in exact[singular]:
+            q, reached = wrist.family_members(robot.nominal, s.R[i:i + 1], s.p[i:i + 1],
+                                              q_ref[None], sweep[None])
+            R, p = robot.fk(q[reached])  # q5 is within 1e-12 of 0, so each is within 1e-11
+            assert np.abs(p - s.p[i]).max() < 1e-11 and np.abs(R - s.R[i]).max() < 1e-11
+            members.append(q[reached])
+        members = np.vstack(members)
+        assert singular.any()
+        best = lim.nearest_distance(members, seeds[i], robot.limits, metric)[1].min()
+        assert choice.distance[i] <= best + 1e-9, (metric, i, choice.distance[i], best)
+    R, p = robot.fk(choice.q)
+    assert np.abs(p - s.p).max() < 1e-12 and np.abs(R - s.R).max() < 1e-12
+    assert not choice.is_ls.any() and lim.within(choice.q, robot.limits).all()
+
+
 # all_variants: the product of per-joint shifts, checked against counts and enumerations made
 # here, and ik_all against the algorithm it replaced.
 

@@ -19,6 +19,8 @@ from . import _validate as v
 TWO_PI = 2 * np.pi
 METRICS = ("l1", "l2", "linf")
 SAME_TOL = 1e-12          # rad: solutions this close modulo 2pi on every joint are one
+SLACK = 1e-12             # turns (6e-12 rad) a joint may pass its limit by: rounding (as C++'s
+                          # nearest_shift)
 MAX_VARIANTS = 1_000_000  # rows all_variants builds at most (48 MB of float64 for 6 joints)
 
 # The ROS description's limits (ur_description): +-2pi, the elbow +-pi; joint 6 of the UR3
@@ -60,17 +62,19 @@ def check(limits, name="limits", dof=6):
 def shift_range(q, limits):
     """Integers k_lo <= k <= k_hi with q + 2 pi k within the limits, per joint: q (..., dof)
     -> (k_lo, k_hi), each (..., dof); k_lo > k_hi where no shift fits; -inf or inf on the
-    side of an infinite bound. A margin of 1e-12 rad keeps a limit hit by rounding."""
+    side of an infinite bound. A margin of SLACK turns keeps a limit hit by rounding."""
     lo, hi = limits[:, 0], limits[:, 1]
     with np.errstate(invalid="ignore"):  # inf - inf does not occur: q is finite
-        k_lo = np.ceil((lo - q) / TWO_PI - 1e-12)
-        k_hi = np.floor((hi - q) / TWO_PI + 1e-12)
+        k_lo = np.ceil((lo - q) / TWO_PI - SLACK)
+        k_hi = np.floor((hi - q) / TWO_PI + SLACK)
     return k_lo, k_hi
 
 
 def within(q, limits):
-    """(...) bool: every joint of q within the limits (1e-12 rad of slack)."""
-    return np.all((q >= limits[:, 0] - 1e-12) & (q <= limits[:, 1] + 1e-12), axis=-1)
+    """(...) bool: every joint of q within the limits, with shift_range's slack (SLACK turns,
+    6e-12 rad): a joint that a shift put on its limit up to rounding is within."""
+    slack = TWO_PI * SLACK
+    return np.all((q >= limits[:, 0] - slack) & (q <= limits[:, 1] + slack), axis=-1)
 
 
 def variants(q, limits):

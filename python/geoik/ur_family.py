@@ -6,7 +6,7 @@ import numpy as np
 
 from . import arm_measures
 from .arm_measures import distinct, near_starts  # noqa: F401  (the hooks Robot calls)
-from .wrist import nearest_member
+from .wrist import nearest_members
 
 READY_POSE = np.deg2rad([0.0, -90.0, 90.0, -90.0, -90.0, 0.0])  # UR's usual "ready" pose
 WORDS = (("wrist", "down", "up"), ("elbow", "up", "down"), ("shoulder", "front", "back"))
@@ -27,15 +27,21 @@ def configuration(kin, q):
 
 def toward_seed(robot, poses, Q, is_ls, seed, distance):
     """Q (N, 8, 6) with each wrist-singular exact solution replaced by the member of its
-    family nearest the seed (N, 6) by distance(q, i) (geoik.wrist); poses() gives the poses
+    family nearest the seed (N, 6) by distance(q, i) (q (K, L, 6) and poses i (K, 1): (K, L);
+    geoik.wrist), all at once; poses() gives the poses
     (R (N, 3, 3), p (N, 3)), asked for only when some solution is singular."""
     wrist = np.abs(measures(robot.nominal, Q.reshape(-1, 6))[0]).reshape(Q.shape[:2])
     singular = (wrist <= 1e-6) & ~is_ls
     if not singular.any():
         return Q
     R, p = poses()
+    i, b = np.nonzero(singular)
     Q = Q.copy()
-    for i, b in zip(*np.nonzero(singular)):
-        Q[i, b] = nearest_member(robot.nominal, R[i], p[i], Q[i, b], seed[i],
-                                 lambda q, i=i: distance(q, i))
+    member = nearest_members(robot.nominal, R[i], p[i], Q[i, b], seed[i],
+                             lambda q: distance(q, i[:, None]))
+    # The family is exact where q5 is 0 exactly; beside it (|sin q5| up to 1e-6 counts as
+    # singular) a member is off the pose by about sin q5 times its move, so it is refined on
+    # the arm (a few Newton steps) and kept where that converges.
+    q, converged = robot._refine(R[i], p[i], member)
+    Q[i[converged], b[converged]] = q[converged]
     return Q
