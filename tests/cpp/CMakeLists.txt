@@ -11,8 +11,13 @@ if(GEOIK_SANITIZE)
   # UBSan's null and vptr checks are left out: they instrument every member call of Eigen's
   # expression templates (a fifth of test_core.cpp's compile time, 223 s against 171 s with
   # both sanitizers here), ASan reports a load through a null pointer itself, and no class
-  # here is polymorphic. Alignment, bounds, shifts, overflow and the rest stay.
-  set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=null,vptr
+  # here is polymorphic. So is its alignment check, which instruments every load and store
+  # (test_srs.cpp: 27 s with UBSan without it, 49 s with it, 21 s with neither; the whole
+  # build 628 CPU-s with it, 460 without; the tests run 55 s against 34 s): Eigen asserts
+  # its own objects' alignment (NDEBUG is undone below), an aligned SIMD load faults on a
+  # misaligned address, and no code here casts a pointer to a wider type. Bounds, shifts,
+  # overflow and the rest stay.
+  set(GEOIK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=null,vptr,alignment
       -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # The general 6R solver in float is the double program's code with another scalar (fixed
   # sizes, no lanes): what it adds is float's precision, so it is built without the
