@@ -79,9 +79,47 @@ def test_wrist_singular_poses_keep_every_solution_exact(robot):
     # sqrt of rounding, 2e-11 rad on an M-710iC 9e-6 from it, and the wrist family then
     # holds only to that: the seed's member is not exact to 1e-12).
     inside &= others_regular(robot, q, skip=0)
-    inside &= np.cumsum(inside) <= 4  # four seeds: each singular row is a search in Python
     pick = robot.ik_closest(R[inside], p[inside], q_seed=q[inside])
     assert (np.abs(wrapped(pick.q - q[inside])).max(-1) <= 1e-9).all()
+
+
+@pytest.mark.parametrize("metric", ["l1", "l2", "linf"])
+@pytest.mark.parametrize("name", ["abb_irb120", "kuka_kr6_r900", "fanuc_m710ic"])
+def test_ik_closest_at_the_wrist_singularity_against_a_dense_sweep(name, metric):
+    # Each wrist-singular solution's family (q4 + s t, q6 - t at q5 = 0: axis 6 along s axis
+    # 4) swept at 20001 values of t around the circle, each member's pose checked, the other
+    # solutions' variants beside them: ik_closest's answer, for seeds anywhere within the
+    # limits, is no farther than the sweep's best.
+    from geoik import limits as lim
+    robot = ARMS[IDS.index(name)]
+    rng = np.random.default_rng(12)
+    n = 30
+    q = random_q(robot, rng, n)
+    q[:, 4] = 0.0
+    R, p = robot.fk(q)
+    seeds = rng.uniform(np.maximum(robot.limits[:, 0], -7), np.minimum(robot.limits[:, 1], 7),
+                        (n, 6))
+    pick = robot.ik_closest(R, p, q_seed=seeds, metric=metric)
+    s = np.sign(robot.kin.H[:, 3] @ robot.kin.H[:, 5])
+    t = np.linspace(-np.pi, np.pi, 20001)
+    for i in range(n):
+        sol = robot.ik(R[i], p[i])
+        exact = sol.q[~sol.is_ls]
+        singular = np.abs(robot.singular_measures(exact)[0]) <= 1e-6
+        members = [exact[~singular]]
+        for q0 in exact[singular]:
+            m = np.repeat(q0[None], len(t), axis=0)
+            m[:, 3] += s * t
+            m[:, 5] -= t
+            R_m, p_m = robot.fk(m)
+            assert np.abs(R_m - R[i]).max() < 1e-11 and np.abs(p_m - p[i]).max() < 1e-11
+            members.append(m)
+        members = np.vstack(members)
+        best = lim.nearest_distance(members, seeds[i], robot.limits, metric)[1].min()
+        assert pick.distance[i] <= best + 1e-9, (i, pick.distance[i], best)
+    found = np.isfinite(pick.distance)
+    R_k, p_k = robot.fk(pick.q[found])
+    assert np.abs(R_k - R[found]).max() < 1e-12 and np.abs(p_k - p[found]).max() < 1e-12
 
 
 @pytest.mark.parametrize("robot", ARMS, ids=IDS)

@@ -9,7 +9,8 @@ import numpy as np
 from . import arm_measures
 from . import families
 from .arm_measures import distinct, near_starts  # noqa: F401  (the hooks Robot calls)
-from .kinematics import fwdkin, rot, rot_stack
+from . import wrist
+from .kinematics import fwdkin, rot_stack
 
 WORDS = (("wrist", "no flip", "flip"), ("elbow", "up", "down"), ("shoulder", "front", "back"))
 UP = np.array([0.0, 0.0, 1.0])  # the base frame's z: "up" for an arm on the floor
@@ -67,58 +68,46 @@ class Hooks:
 
 def toward_seed(robot, poses, Q, is_ls, seed, distance):
     """Q (N, 8, 6) with each wrist-singular exact solution replaced by the member of its
-    family nearest the seed (N, 6) by distance(q, i). At the singularity axis 6 lies along
-    +-axis 4, so q4 + s t with q6 re-solved for the orientation (s = +-1: q6 = q6_0 - t at
-    the singularity itself) reach the pose for every t, and the position does not depend on
-    them. t is searched on a grid of 64 and by golden sections around the best, with the
-    members that line q4 or q6 up with the seed's as candidates; a member counts only where
-    it reproduces the pose's orientation to EXACT_TOL, or as well as the solution it
-    replaces (beside the singularity the family holds only to |sin q5|)."""
+    family nearest the seed (N, 6) by distance(q, i) (q (K, L, 6) and poses i (K, 1): (K, L)),
+    all at once. At the singularity axis 6 lies along +-axis 4, so q4 + s t with q6
+    re-solved for the orientation (s = +-1: q6 = q6_0 - t at the singularity itself) reach
+    the pose for every t, and the position does not depend on them. t is searched by
+    wrist.grid_search from 64 values around the circle, with the members that line q4 up
+    with the seed's and the solution itself as candidates; a member counts only where it
+    reproduces the pose's orientation to EXACT_TOL, or as well as the solution it replaces
+    (beside the singularity the family holds only to |sin q5|)."""
     kin = robot.nominal
-    wrist = np.abs(arm_measures.measures(robot.family.name, kin, Q.reshape(-1, 6))[0])
-    singular = (wrist.reshape(Q.shape[:2]) <= 1e-6) & ~is_ls
+    m = np.abs(arm_measures.measures(robot.family.name, kin, Q.reshape(-1, 6))[0])
+    singular = (m.reshape(Q.shape[:2]) <= 1e-6) & ~is_ls
     if not singular.any():
         return Q
     R, p = poses()
-    Q = Q.copy()
+    i, b = np.nonzero(singular)
+    q0, R_0T = Q[i, b], R[i]
     H = kin.H
     x6 = np.cross(H[:, 5], np.eye(3)[np.argmin(np.abs(H[:, 5]))])
     x6 /= np.linalg.norm(x6)
-    for i, b in zip(*np.nonzero(singular)):
-        q0 = Q[i, b]
-        s = np.sign(H[:, 3] @ rot(H[:, 4], q0[4]) @ H[:, 5])
-        R_06 = R[i] @ kin.R_6T.T
-        base_error = _orientation_error(robot, q0[None], R[i])[0]
+    R_5 = rot_stack(H[:, 4], q0[:, 4])
+    s = np.sign((R_5 @ H[:, 5]) @ H[:, 3])
+    R_03 = rot_stack(H[:, 0], q0[:, 0]) @ rot_stack(H[:, 1], q0[:, 1]) @ rot_stack(H[:, 2], q0[:, 2])
+    y = (R_0T @ kin.R_6T.T @ x6)[:, None, :, None]                 # R_06 x6, (K, 1, 3, 1)
+    tol = np.maximum(_orientation_error(robot, q0, R_0T), EXACT_TOL)
 
-        def members(t):
-            t = np.atleast_1d(np.asarray(t, dtype=float))
-            q = np.repeat(q0[None], len(t), axis=0)
-            q[:, 3] += s * t
-            # q6 by Subproblem 1: turn x6 onto R_05^T R_06 x6 about h6.
-            R_05 = np.eye(3)
-            for j in range(3):
-                R_05 = R_05 @ rot(H[:, j], q0[j])
-            R_05 = R_05 @ rot_stack(H[:, 3], q[:, 3]) @ rot(H[:, 4], q0[4])
-            target = np.swapaxes(R_05, -1, -2) @ (R_06 @ x6)
-            q[:, 5] = np.arctan2(target @ np.cross(H[:, 5], x6), target @ x6)
-            return q
+    def cost(t):
+        q = np.repeat(q0[:, None], t.shape[1], axis=1)
+        q[..., 3] += s[:, None] * t
+        # q6 by Subproblem 1: turn x6 onto R_05^T R_06 x6 about h6.
+        R_05 = R_03[:, None] @ rot_stack(H[:, 3], q[..., 3]) @ R_5[:, None]
+        target = (np.swapaxes(R_05, -1, -2) @ y)[..., 0]
+        q[..., 5] = np.arctan2(target @ np.cross(H[:, 5], x6), target @ x6)
+        ok = _orientation_error(robot, q, R_0T[:, None]) <= tol[:, None]
+        return np.where(ok, distance(q, i[:, None]), np.inf), q
 
-        def cost(t):
-            q = members(t)
-            ok = _orientation_error(robot, q, R[i]) <= max(base_error, EXACT_TOL)
-            return np.where(ok, [distance(row, i) for row in q], np.inf)
-
-        grid = np.concatenate([np.linspace(-np.pi, np.pi, 64, endpoint=False),
-                               [s * (seed[i][3] - q0[3]), 0.0]])
-        t = grid[np.argmin(cost(grid))]
-        g = (np.sqrt(5) - 1) / 2
-        a, c = t - np.pi / 32, t + np.pi / 32
-        for _ in range(40):
-            x1, x2 = c - g * (c - a), a + g * (c - a)
-            f1, f2 = cost([x1, x2])
-            a, c = (a, x2) if f1 < f2 else (x1, c)
-        candidates = np.array([t, 0.5 * (a + c)])
-        Q[i, b] = members(candidates)[np.argmin(cost(candidates))]
+    circle = np.broadcast_to(np.linspace(-np.pi, np.pi, 64, endpoint=False), (len(q0), 64))
+    t = np.concatenate([(s * (seed[i, 3] - q0[:, 3]))[:, None], circle], axis=1)
+    Q = Q.copy()
+    Q[i, b] = wrist.grid_search(cost, t, np.zeros(len(q0)), distance(q0[:, None], i[:, None])[:, 0],
+                                q0, 2 * np.pi / 64)
     return Q
 
 

@@ -100,34 +100,41 @@ def fold_q14(kin, R_0T, p_0T, q_ref):
     return np.stack(roots, axis=-1)
 
 
-def nearest_members(kin, R_0T, p_0T, q_ref, q_seed, distance, coarse=64, points=33, rounds=8):
-    """The member of each q_ref's (N, 6) family nearest its seed (N, 6) by distance(q) (q (N,
-    K, 6) -> (N, K)). The candidates: q_ref, the start_q14 members, those beside the folds
-    (fold_q14) and `coarse` values of q14 around the circle; then `rounds` times a grid of
-    `points` values within one step of the best so far, each 16 times finer than the last
-    (steps of 2e-11 rad after 8). Members the elbow cannot reach count as infinitely far.
-    Returns joint vectors (N, 6)."""
-    n = np.arange(len(q_ref))
-
-    def cost(q14):
-        q, reached = family_members(kin, R_0T, p_0T, q_ref, q14)
-        return np.where(reached, distance(np.where(reached[..., None], q, 0.0)), np.inf), q
-
-    best, best_q = distance(q_ref[:, None])[:, 0], q_ref.copy()
-    centre = q_ref[:, 1] + q_ref[:, 2] + q_ref[:, 3]
-    # Each fold is approached from both sides (the side the elbow reaches counts).
-    folds = fold_q14(kin, R_0T, p_0T, q_ref)
-    circle = np.broadcast_to(np.linspace(-np.pi, np.pi, coarse, endpoint=False), (len(n), coarse))
-    q14 = np.concatenate([start_q14(kin, q_ref, q_seed), folds - 1e-9, folds + 1e-9, circle],
-                         axis=1)
-    width = 2 * np.pi / coarse
+def grid_search(cost, t, centre, best, best_q, width, points=33, rounds=8):
+    """Each row's minimum of a one-parameter family: cost(t (K, L)) -> (cost (K, L), q (K, L,
+    dof)), inf where a member does not count. The candidates t (K, L0) first; then `rounds`
+    times a grid of `points` values within width of the best so far (centre (K,) until a
+    candidate beats best (K,), the cost of best_q (K, dof)), each 16 times finer than the
+    last. Returns best_q, each row replaced where something costs less."""
+    n = np.arange(len(best))
+    best, best_q, centre = best.copy(), best_q.copy(), np.array(centre, dtype=float)
     for _ in range(rounds + 1):
-        c, q = cost(q14)
+        c, q = cost(t)
         k = c.argmin(axis=1)
         better = c[n, k] < best
         best[better] = c[n, k][better]
         best_q[better] = q[n, k][better]
-        centre[better] = q14[n, k][better]
-        q14 = centre[:, None] + np.linspace(-width, width, points)
+        centre[better] = t[n, k][better]
+        t = centre[:, None] + np.linspace(-width, width, points)
         width *= 2 / (points - 1)
     return best_q
+
+
+def nearest_members(kin, R_0T, p_0T, q_ref, q_seed, distance, coarse=64):
+    """The member of each q_ref's (N, 6) family nearest its seed (N, 6) by distance(q) (q (N,
+    K, 6) -> (N, K)). The candidates: q_ref, the start_q14 members, those beside the folds
+    (fold_q14) and `coarse` values of q14 around the circle; then grid_search's finer grids
+    around the best (steps of 2e-11 rad after 8). Members the elbow cannot reach count as
+    infinitely far. Returns joint vectors (N, 6)."""
+    def cost(q14):
+        q, reached = family_members(kin, R_0T, p_0T, q_ref, q14)
+        return np.where(reached, distance(np.where(reached[..., None], q, 0.0)), np.inf), q
+
+    # Each fold is approached from both sides (the side the elbow reaches counts).
+    folds = fold_q14(kin, R_0T, p_0T, q_ref)
+    circle = np.broadcast_to(np.linspace(-np.pi, np.pi, coarse, endpoint=False),
+                             (len(q_ref), coarse))
+    q14 = np.concatenate([start_q14(kin, q_ref, q_seed), folds - 1e-9, folds + 1e-9, circle],
+                         axis=1)
+    return grid_search(cost, q14, q_ref[:, 1] + q_ref[:, 2] + q_ref[:, 3],
+                       distance(q_ref[:, None])[:, 0], q_ref, 2 * np.pi / coarse)
