@@ -28,9 +28,10 @@ def calibration(seed):
 def check_exact(robot, R, p, Q, is_ls):
     """Every solution not flagged reproduces its pose on the exact model to 1e-12 (position
     relative to the arm's size)."""
-    assert np.isfinite(Q).all()
-    R_ik, p_ik = robot.fk(Q)
+    assert np.isfinite(Q[..., :robot.family.max_solutions, :]).all()  # every branch row
     exact = ~is_ls
+    assert np.isfinite(Q[exact]).all()
+    R_ik, p_ik = robot.fk(np.nan_to_num(Q))
     assert np.linalg.norm(p_ik - p[..., None, :], axis=-1)[exact].max() <= 1e-12 * robot.size
     assert rotation_angle(R_ik, R[..., None, :, :])[exact].max() <= 1e-12
 
@@ -82,7 +83,7 @@ def test_unreachable_poses_are_flagged():
     robot = geoik.Robot.from_dh(*calibration(3))
     R, p = robot.fk(random_q(np.random.default_rng(63), 20))
     sol = robot.ik(R, 3.0 * p / np.linalg.norm(p, axis=1)[:, None])
-    assert sol.is_ls.all() and np.isfinite(sol.q).all()
+    assert sol.is_ls.all() and np.isfinite(sol.q[:, :8]).all() and np.isnan(sol.q[:, 8:]).all()
     info = robot.ik_refined(R[:3], p[:3])
     assert info.iterations.shape == (3, 8) and info.converged.dtype == bool
 
@@ -140,7 +141,7 @@ def test_no_two_unflagged_solutions_coincide():
     q = random_q(np.random.default_rng(67), 1000)
     Q, is_ls = robot.ik(*robot.fk(q))
     gap = np.abs(wrapped(Q[:, :, None] - Q[:, None])).max(-1)
-    both = ~is_ls[:, :, None] & ~is_ls[:, None] & ~np.eye(8, dtype=bool)
+    both = ~is_ls[:, :, None] & ~is_ls[:, None] & ~np.eye(robot.max_solutions, dtype=bool)
     assert gap[both].min() >= 1e-7
 
 
@@ -252,31 +253,63 @@ def test_every_preset_calibrated(name):
     check_round_trip(robot, 300, 76, 0.98)
 
 
-def test_ik_all_finds_the_solutions_next_to_the_wrist_singularity():
+def test_ik_and_ik_all_find_the_solutions_next_to_the_wrist_singularity():
     # At q5 = 0 the generating q is often none of the 8 branches' solutions (the nominal
-    # wrist families split into more exact solutions than branches); ik_all also starts
-    # along each near-singular branch's family. Measured on these 300 poses: 34% among the
-    # 8, 92.7% with ik_all (448 rows a pose, 2pi variants included); every row exact, none
-    # listed twice.
+    # wrist families split into more exact solutions than branches, up to 12 here): ik adds
+    # those no branch holds (the general 6R method on the exact arm: geoik.near_complete),
+    # and ik_all lists every one with its 2pi variants. Measured on these 300 poses: 34%
+    # among the 8 branch rows, 92.7% by ik_all before ik added them, 100% by ik now; every
+    # row exact, none listed twice.
     robot = geoik.Robot.from_dh(*calibration(5))
     s = posesets.wrist(robot, 300, np.random.default_rng(66))
-    in_8 = in_all = 0
+    sol = robot.ik(s.R, s.p)
+    check_exact(robot, s.R, s.p, sol.q, sol.is_ls)
+    in_branches = recovered(sol.q[:, :8], sol.is_ls[:, :8], s.q).sum()
+    in_ik = recovered(sol.q, sol.is_ls, s.q).sum()
+    assert (~sol.is_ls).sum(-1).max() > 8  # more solutions than branches
+    in_all = 0
     for R, p, q in zip(s.R, s.p, s.q):
-        sol = robot.ik(R, p)
         every = robot.ik_all(R, p)
         check_exact(robot, R[None], p[None], every.q[None], every.is_ls[None])
         gap = np.abs(every.q[:, None] - every.q[None]).max(-1)  # 2pi variants differ
         assert (gap + np.eye(len(gap)) * 9 > SAME_TOL).all()
-        in_8 += recovered(sol.q[None], sol.is_ls[None], q[None])[0]
         in_all += (np.abs(every.q - q).max(-1) < 1e-7).any()
-    assert in_all >= 0.85 * len(s.p) and in_all > in_8 + 0.4 * len(s.p), (in_8, in_all)
+    n = len(s.p)
+    assert in_ik >= 0.99 * n and in_all >= in_ik and in_branches < in_ik - 0.4 * n, \
+        (in_branches, in_ik, in_all)
     # Away from the wrist singularity nothing is added.
     q = random_q(np.random.default_rng(77), 50)
     q = q[np.abs(np.sin(q[:, 4])) > 0.3]
     for R, p in zip(*robot.fk(q)):
         sol = robot.ik(R, p)
         assert len(robot.ik_all(R, p).q) == sum(
-            len(lim.variants(sol.q[b], robot.limits)) for b in range(8) if not sol.is_ls[b])
+            len(lim.variants(sol.q[b], robot.limits)) for b in range(robot.max_solutions)
+            if not sol.is_ls[b])
+
+
+def test_ik_counts_agree_with_multistart_next_to_the_wrist_singularity():
+    # The independent count (test_general_6r.multistart: damped Newton on the exact arm from
+    # 600 random starts, no elimination) on poses at and beside q5 = 0 of a calibrated UR5e:
+    # every solution it reaches is one of ik's exact rows, and so is the generating q. It is
+    # a lower bound: at q5 = 0 J's smallest singular value is 4e-5 at the generating q
+    # itself, whose basin 3000 starts missed on one pose here, which ik finds.
+    from test_general_6r import multistart
+    robot = geoik.Robot.from_dh(*calibration(0))
+    rng = np.random.default_rng(78)
+    q = random_q(rng, 12)
+    q[:, 4] = [0.0, 1e-3, -1e-2, 0.03] * 3
+    R, p = robot.fk(q)
+    sol = robot.ik(R, p)
+    check_exact(robot, R, p, sol.q, sol.is_ls)
+    counts = []
+    for i in range(12):
+        mine = sol.q[i][~sol.is_ls[i]]
+        theirs = multistart(robot.kin, R[i], p[i], seed=i)
+        gap = np.abs(wrapped(theirs[:, None] - mine[None])).max(-1)
+        assert (gap.min(axis=1) < 1e-6).all() and len(mine) >= len(theirs), (i, len(mine), len(theirs))
+        counts.append((len(mine), len(theirs)))
+    assert recovered(sol.q, sol.is_ls, q).all()
+    assert max(c for c, _ in counts) > 8  # more solutions than branches: rows 8 and on
 
 
 def test_refine_from_checks_its_start():

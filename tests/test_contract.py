@@ -74,13 +74,15 @@ def joints_within_limits(robot, rng, n):
 
 
 def filled_rows_then_nan(robot, Q):
-    """The families fill every row; the general 6R method its count of rows (at least one:
-    a least-squares row where nothing reaches the pose), the rest NaN."""
+    """The families fill every row on an exact arm; on a near-family arm every branch row,
+    then the rows of the solutions no branch holds; the general 6R method its count of rows
+    (at least one: a least-squares row where nothing reaches the pose); the rest NaN."""
     rows = np.isfinite(Q).all(-1)
-    if robot.family.name != "general_6r":
+    if robot.exact and robot.family.name != "general_6r":
         return rows.all()
-    return rows[..., 0].all() and np.isnan(Q[~rows]).all() and \
-        (np.diff(rows.astype(int), axis=-1) <= 0).all()
+    first = 1 if robot.exact else robot.family.max_solutions
+    return rows[..., :first].all() and np.isnan(Q[~rows]).all() and \
+        (np.diff(rows[..., first - 1:].astype(int), axis=-1) <= 0).all()
 
 
 def same_bits(a, b):
@@ -108,11 +110,10 @@ def test_round_trip(label, robot):
     wrist_joints = np.isin(np.arange(robot.dof), (3, 5))
     tol = 1e-7 + np.outer(1e-12 / np.maximum(wrist, 1e-300), wrist_joints)
     found = (np.where(exact[..., None], np.abs(wrapped(sol.q - q[:, None])), np.inf) <= tol[:, None]).all(-1).any(-1)
-    # Measured: 100% on every exact arm; 99.4-99.9% on the near UR arms, 98.3% on the
-    # calibrated KUKA (99.2% on 3000 q), whose misses lie next to the wrist and shoulder
-    # singularities: solutions no nominal branch leads to (ik_all's wrist search finds 10 of
-    # 25 such; a general 6R has up to 16, the every-6R issue).
-    assert found.mean() >= (1.0 if robot.exact else 0.98), found.mean()
+    # Measured: 100% on every exact arm; on the near arms 99.9% (the calibrated KUKA) and
+    # 100% (the others) with the solutions no branch holds added after the branches
+    # (geoik.near_complete); 98.2% to 99.9% by the branches alone.
+    assert found.mean() >= (1.0 if robot.exact else 0.998), found.mean()
 
 
 @pytest.mark.parametrize("label, robot", ARMS, ids=IDS)

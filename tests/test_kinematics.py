@@ -152,7 +152,7 @@ def test_structure_gaps_are_measured_and_solved(change, what, gap, family):
     q = random_q(np.random.default_rng(10), 500)
     R, p = robot.fk(q)
     sol = robot.ik(R, p)
-    R_ik, p_ik = robot.fk(sol.q)
+    R_ik, p_ik = robot.fk(np.nan_to_num(sol.q))  # a near arm's empty rows are NaN
     ok = ~sol.is_ls
     assert np.abs(p_ik - p[:, None])[ok].max() <= 1e-12 * _size(kin)
     # Measured: 98.6%, 100% of generating q found through the near path (the misses next to

@@ -13,7 +13,7 @@ UR5E = geoik.robot("ur5e")
 
 def pose_miss(robot, Q, R, p):
     """Position error over the arm's size plus rotation angle, per solution (..., M)."""
-    R_ik, p_ik = robot.fk(Q)
+    R_ik, p_ik = robot.fk(np.nan_to_num(Q))  # NaN rows: no solution there (flagged)
     return (np.linalg.norm(p_ik - p[..., None, :], axis=-1) / robot.size
             + rotation_angle(R_ik, R[..., None, :, :]))
 

@@ -102,7 +102,7 @@ def test_calibrated_file_round_trips(tmp_path):
         np.testing.assert_allclose(x, y, atol=1e-14)
     R, p = robot.fk(q)
     sol = robot.ik(R, p)
-    R_ik, p_ik = robot.fk(sol.q)
+    R_ik, p_ik = robot.fk(np.nan_to_num(sol.q))  # a near arm's empty rows are NaN
     exact = ~sol.is_ls
     size = robot.size  # tolerances are relative to it
     assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1e-12 * size

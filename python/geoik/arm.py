@@ -12,6 +12,7 @@ from . import _core
 from . import _pose_input as pose_in
 from . import _validate as v
 from . import general_6r_solver
+from . import near_complete
 from . import limits as lim
 from . import paths
 from . import spherical_family
@@ -61,7 +62,9 @@ class Robot:
     Robot(kin) classifies kin (geoik.classify): exactly in a family, the family's closed form
     solves it; nearly in one (a calibrated arm, a URDF with rounded angles), the nearest
     exactly structured model's closed form gives each branch's start, carried to kin by pose
-    correction and refined by Levenberg-Marquardt to REFINE_TOL (geoik::NearFamilySolver);
+    correction and refined by Levenberg-Marquardt to REFINE_TOL (geoik::NearFamilySolver),
+    and the exact solutions no branch leads to (next to the wrist singularity) are added
+    after the branches by the general 6R method (geoik.near_complete: 16 rows);
     a 6R arm in none (the FANUC CRX, a Kinova JACO 2, any chain) is solved by the general 6R
     method (family GENERAL_6R, geoik.general_6r_ik: every solution, up to 16 rows, sorted;
     about 70 us a pose in C++; docs/general_6r.md).
@@ -104,10 +107,13 @@ class Robot:
         else:
             self.kin = kin
             self.nominal = Kinematics(*_core.nearest(f, kin.H, kin.P, kin.R_6T))
-            self._solver = _core.near_solver(f, *self._arrays(kin), *self._arrays(self.nominal),
-                                             v.ROTATION_TOL, REFINE_TOL, REFINE_TOL,
-                                             MAX_ITERATIONS, CORRECTIONS, SINGULAR_BAND,
-                                             SAME_TOL, FOLD_NUDGE)
+            near = _core.near_solver(f, *self._arrays(kin), *self._arrays(self.nominal),
+                                     v.ROTATION_TOL, REFINE_TOL, REFINE_TOL, MAX_ITERATIONS,
+                                     CORRECTIONS, SINGULAR_BAND, SAME_TOL, FOLD_NUDGE)
+            hooks, nominal = self._hooks, self.nominal
+            wrist = None if hooks is None else (lambda q: hooks.measures(nominal, q)[0])
+            self._solver = near_complete.NearRobotSolver(near, kin, self.family.max_solutions,
+                                                         wrist)
         self._ik_one = self._solver.ik_one
         self.ik = self._solver.fast_ik(self, IKSolutions)  # robot.ik(R, p) straight to C++
         self._size = float(_core.arm_size(self.kin.H, self.kin.P))
@@ -130,8 +136,10 @@ class Robot:
 
     @property
     def max_solutions(self):
-        """Rows of ik's answer per pose: the family's largest number of solutions."""
-        return self.family.max_solutions
+        """Rows of ik's answer per pose: the family's largest number of solutions on an arm
+        its closed form solves exactly; 16 on a near-family arm (its branches, then the exact
+        solutions no branch holds: geoik.near_complete) and on a general 6R."""
+        return self.family.max_solutions if self.exact else near_complete.ROWS
 
     def __repr__(self):
         state = "exact" if self.exact else "near"
@@ -212,7 +220,9 @@ class Robot:
 
         R (3, 3) and p (3,) give q (M, dof) and is_ls (M,), M = robot.max_solutions (8 on a
         UR-style arm, every branch always filled; 16 on an arm the general 6R method solves,
-        its solutions sorted, then NaN rows, flagged); stacks R (..., 3, 3), p (..., 3) give
+        its solutions sorted, then NaN rows, flagged; 16 on a near-family arm, its family's
+        branches always filled, then the exact solutions no branch holds, then NaN rows,
+        flagged: geoik.near_complete); stacks R (..., 3, 3), p (..., 3) give
         q (..., M, dof), is_ls (..., M); T is a (..., 4, 4) homogeneous transform. Poses are
         in the frames fk returns. Angles are wrapped to [-pi, pi]. Unreachable poses get
         least-squares solutions flagged in is_ls, not an error; a row that holds no
@@ -257,15 +267,17 @@ class Robot:
 
     def ik_refined(self, *pose, on_invalid="raise", project_rotation=False, threads=None,
                    branch=None):
-        """A near-family arm's ik with the figures of each refinement (IKRefined). Poses and
-        options as for ik. An exact arm is not refined: ValueError."""
+        """A near-family arm's branches with the figures of each refinement (IKRefined): the
+        family's max_solutions rows, ik's first (without the solutions it adds after them).
+        Poses and options as for ik. An exact arm is not refined: ValueError."""
         if self.exact:
             raise ValueError("ik_refined is for near-family arms; this arm is solved exactly "
                              "by its closed form (use ik)")
         R, p, leading, valid = pose_in.poses(pose, on_invalid, project_rotation)
-        b = -1 if branch is None else pose_in.branch(branch, self.max_solutions)
+        M = self.family.max_solutions
+        b = -1 if branch is None else pose_in.branch(branch, M)
         out = self._solver.ik_refined(R, p, valid, pose_in.threads(threads), b)
-        shape = leading + (() if b >= 0 else (self.max_solutions,))
+        shape = leading + (() if b >= 0 else (M,))
         return IKRefined(out[0].reshape(shape + (6,)), *(a.reshape(shape) for a in out[1:]))
 
     def refine_from(self, R, p, q_start):
@@ -377,7 +389,7 @@ class Robot:
         R, p = poses()
         q_s, conv = self._refine(R, p, flat_seed)
         Q, flags = Q.copy(), flags.copy()
-        slot = np.abs(wrapped(Q - q_s[:, None])).max(-1).argmin(-1)
+        slot = np.nan_to_num(np.abs(wrapped(Q - q_s[:, None])).max(-1), nan=np.inf).argmin(-1)
         rows = np.arange(len(Q))
         better = conv & (cost(q_s[:, None], flat_seed[:, None])[:, 0] <
                          np.where(flags[rows, slot], np.inf,
