@@ -80,7 +80,20 @@ class General6RSolver:
         return General6RStack(*self._solver.ik_stack(R, p))
 
 
-class RobotSolver:
+class CheckedPath:
+    """A Robot solver with no compiled one-pose call: Robot.ik checks every pose and calls
+    the solver's ik."""
+
+    @staticmethod
+    def ik_one(R, p, branch):
+        return None
+
+    @staticmethod
+    def fast_ik(robot, result_type):
+        return robot._ik_checked
+
+
+class RobotSolver(CheckedPath):
     """Robot's solver (the calls Robot makes of a family's compiled solver) for a 6R arm no
     family covers: every pose's solutions in max_solutions = 16 rows, sorted, then NaN rows,
     flagged; where no solution reaches the pose, the least-squares one, flagged. Its rows are
@@ -88,14 +101,6 @@ class RobotSolver:
 
     def __init__(self, kin):
         self._solver = _general_6r.General6R(kin.H, kin.P, kin.R_6T)
-
-    @staticmethod
-    def ik_one(R, p, branch):
-        return None  # no fast path: Robot.ik checks the pose and calls ik
-
-    @staticmethod
-    def fast_ik(robot, result_type):
-        return robot._ik_checked
 
     def ik(self, R, p, valid, threads, branch):
         if branch >= 0:

@@ -12,6 +12,7 @@ added after the branches.
 import numpy as np
 
 from . import _general_6r
+from .general_6r_solver import CheckedPath
 from .metrics import wrapped
 
 ROWS = 16         # a general 6R has up to 16 solutions
@@ -22,15 +23,16 @@ NEARLY = 1e-3     # a flagged branch this close to its pose (position over the a
 EXACT_TOL = 1e-12  # the general method's rows flagged beyond this (geoik::General6R::robot_ik)
 
 
-class NearRobotSolver:
+class NearRobotSolver(CheckedPath):
     """Robot's solver for a near-family arm: rows 0 to M - 1 the family's branches on the exact
     model (the near solver's, unchanged: ik(..., branch=b) gives the same), rows M to 15 the
     exact solutions no branch row holds, sorted as the general method sorts them, then NaN
-    rows, flagged. They are sought where they can exist: at poses where a branch row is
-    flagged while another reaches the pose, or where an exact row lies within WRIST_BAND of
+    rows, flagged. They are sought where they can exist: at poses where a flagged branch
+    nearly reaches the pose (within NEARLY), or where an exact row lies within WRIST_BAND of
     the wrist singularity (wrist(q) -> (K,), the family's wrist measure on the nominal
-    model). A pose no branch reaches is not searched (the nominal model's least squares
-    misses it entirely: beyond reach, or within a calibration's millimetres of its edge)."""
+    model). A pose no branch comes near is not searched (beyond reach, or within a
+    calibration's millimetres of the reach's edge).
+    No one-pose fast path (CheckedPath): a pose's answer must not depend on the call."""
 
     def __init__(self, near, kin, family_rows, wrist):
         self._near = near
@@ -39,14 +41,6 @@ class NearRobotSolver:
         self._size = self._general.size
         self._wrist = wrist
         self.ik_refined = near.ik_refined
-
-    @staticmethod
-    def ik_one(R, p, branch):
-        return None  # no fast path: Robot.ik checks the pose and calls ik
-
-    @staticmethod
-    def fast_ik(robot, result_type):
-        return robot._ik_checked
 
     def ik(self, R, p, valid, threads, branch):
         M = self._M
