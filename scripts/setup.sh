@@ -41,21 +41,7 @@ cmake --build build/bench --target geoik_bench -j 2 >build/bench/build.log 2>&1 
 bench=$!
 
 [ -x .venv/bin/python ] || python3 -m venv .venv
-py=.venv/bin/python
-$py -m pip install -q --upgrade pip
-# geoik's requirements install while its wheel compiles: the compile is the set-up's CPU
-# time, the install mostly waits on files (about 90 s of it here). Where the requirements
-# cannot be read (Python 3.10 has no tomllib), pip does both in turn.
-if reqs=$($py scripts/requirements.py test); then
-  rm -rf build/wheel
-  echo "$reqs" >build/requirements.txt
-  $py -m pip install -q -r build/requirements.txt &
-  install=$!
-  $py -m pip wheel -q --no-deps -w build/wheel .
-  wait "$install"
-  $py -m pip install -q --no-deps --force-reinstall build/wheel/geoik-*.whl
-else
-  $py -m pip install -q ".[test]"
-fi
+.venv/bin/python -m pip install -q --upgrade pip
+.venv/bin/python -m pip install -q ".[test]"
 
 wait "$bench" || { cat build/bench/build.log >&2; exit 1; }
