@@ -306,7 +306,8 @@ def test_ik_counts_agree_with_multistart_next_to_the_wrist_singularity():
         mine = sol.q[i][~sol.is_ls[i]]
         theirs = multistart(robot.kin, R[i], p[i], seed=i)
         gap = np.abs(wrapped(theirs[:, None] - mine[None])).max(-1)
-        assert (gap.min(axis=1) < 1e-6).all() and len(mine) >= len(theirs), (i, len(mine), len(theirs))
+        assert (gap.min(axis=1) < 1e-6).all() and len(mine) >= len(theirs), \
+            (i, len(mine), len(theirs))
         counts.append((len(mine), len(theirs)))
     assert recovered(sol.q, sol.is_ls, q).all()
     assert max(c for c, _ in counts) > 8  # more solutions than branches: rows 8 and on

@@ -89,7 +89,8 @@ def toward_seed(robot, poses, Q, is_ls, seed, distance):
     x6 /= np.linalg.norm(x6)
     R_5 = rot_stack(H[:, 4], q0[:, 4])
     s = np.sign((R_5 @ H[:, 5]) @ H[:, 3])
-    R_03 = rot_stack(H[:, 0], q0[:, 0]) @ rot_stack(H[:, 1], q0[:, 1]) @ rot_stack(H[:, 2], q0[:, 2])
+    R_03 = rot_stack(H[:, 0], q0[:, 0]) @ rot_stack(H[:, 1], q0[:, 1])
+    R_03 = R_03 @ rot_stack(H[:, 2], q0[:, 2])
     y = (R_0T @ kin.R_6T.T @ x6)[:, None, :, None]                 # R_06 x6, (K, 1, 3, 1)
     tol = np.maximum(_orientation_error(robot, q0, R_0T), EXACT_TOL)
 
