@@ -115,7 +115,8 @@ class Robot:
             self._solver = near_complete.NearRobotSolver(near, kin, self.family.max_solutions,
                                                          wrist)
         self._ik_one = self._solver.ik_one
-        self.ik = self._solver.fast_ik(self, IKSolutions)  # robot.ik(R, p) straight to C++
+        # robot.ik(R, p): straight to C++ where the solver has a one-pose call, else ik below
+        self.ik = self._solver.fast_ik(self, IKSolutions)
         self._size = float(_core.arm_size(self.kin.H, self.kin.P))
         self.limits = lim.check(np.array([[-2 * np.pi, 2 * np.pi]] * kin.dof) if limits is None
                                 else limits, dof=kin.dof)

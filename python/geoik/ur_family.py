@@ -28,8 +28,8 @@ def configuration(kin, q):
 def toward_seed(robot, poses, Q, is_ls, seed, distance):
     """Q (N, 8, 6) with each wrist-singular exact solution replaced by the member of its
     family nearest the seed (N, 6) by distance(q, i) (q (K, L, 6) and poses i (K, 1): (K, L);
-    geoik.wrist), all at once; poses() gives the poses
-    (R (N, 3, 3), p (N, 3)), asked for only when some solution is singular."""
+    geoik.wrist), all at once; poses() gives the poses (R (N, 3, 3), p (N, 3)), asked for
+    only when some solution is singular."""
     wrist = np.abs(measures(robot.nominal, Q.reshape(-1, 6))[0]).reshape(Q.shape[:2])
     singular = (wrist <= 1e-6) & ~is_ls
     if not singular.any():
