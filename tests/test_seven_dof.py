@@ -316,7 +316,7 @@ def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint():
     q = sample_q(robot, 1, np.random.default_rng(19))[0]
     R, p = robot.fk(q)
     c = robot.ik_closest(R, p, q_seed=q)
-    assert c.locked_joint == 6 and np.isnan(c.psi)
+    assert c.locked_joint == 6 and abs(c.psi - robot.sew_angle(c.q)) == 0
     assert c.distance < 1e-9 and np.abs(c.q - q).max() < 1e-9
 
 
@@ -336,6 +336,88 @@ def test_a_locked_arm_no_family_solves_is_a_general_6r():
         assert np.abs(p_s - p).max() < 1e-12 * robot.size and np.abs(R_s - R).max() < 1e-12
         if angle == 0.3:
             assert np.abs(wrapped(exact - q)).max(-1).min() < 1e-9
+
+
+# psi by a search over an end joint (sew_search.py) ---------------------------------------------
+
+SEARCH_ARMS = ["franka_panda", "franka_fr3"]
+
+
+@pytest.mark.parametrize("name", SEARCH_ARMS)
+def test_psi_search_recovers_each_q_from_its_own_sew_angle(name):
+    """300 q within the limits, each solved from its own psi: the generating q among the
+    rows for at least 98% (measured: 98.7% and 99.3%; the misses are next to a fold of the
+    held arm, docs/seven_dof.md), and every row flagged exact reproduces the pose and psi."""
+    robot = geoik.robot(name)
+    assert robot.psi_method == "search" and robot.end_lock.joint == 6
+    q = sample_q(robot, 300, np.random.default_rng(31))
+    R, p = robot.fk(q)
+    psi = robot.sew_angle(q)
+    sol = robot.ik(R, p, psi=psi)
+    assert sol.q.shape == (300, 16, 7)
+    exact = ~sol.is_ls
+    assert np.all(np.isnan(sol.q[~exact])) and np.all(np.isfinite(sol.q[exact]))
+    gap = np.where(exact, joint_gap(sol.q, q), np.inf).min(1)
+    assert np.mean(gap < 1e-9) >= 0.98
+    e_p, e_R = pose_errors(robot, np.where(exact[..., None], sol.q, 0.0), R, p)
+    assert e_p[exact].max() < 1e-12 * robot.size and e_R[exact].max() < 1e-12
+    e_psi = wrapped(robot.sew_angle(sol.q[exact]) - np.repeat(psi, 16)[exact.ravel()])
+    assert np.abs(e_psi).max() < 1e-11  # measured 3.1e-12: psi is ill-conditioned where E nears SW
+    # rows sorted by the held joint's angle, none twice
+    held = np.where(exact, sol.q[..., 6], np.inf)
+    assert np.all((held[:, 1:] >= held[:, :-1])[exact[:, 1:]])
+
+
+def test_psi_search_counts_agree_with_a_dense_sampling():
+    """The number of solutions for psi against an independent count: e(theta) =
+    wrap(psi(theta) - psi) along every branch of the held arm at 40000 values of q7, its
+    sign changes (not the jumps through pi) counted, poses whose e comes within 1e-4 of a
+    tangent without crossing left out."""
+    robot = geoik.robot("franka_panda")
+    lock = robot.end_lock
+    q = sample_q(robot, 12, np.random.default_rng(32))
+    R, p = robot.fk(q)
+    psi = robot.sew_angle(q)
+    sol = robot.ik(R, p, psi=psi)
+    theta = np.linspace(-np.pi, np.pi, 40000, endpoint=False)
+    compared = 0
+    for i in range(len(q)):
+        K = len(theta)
+        Q, ok = lock.solve(np.broadcast_to(R[i], (K, 3, 3)), np.broadcast_to(p[i], (K, 3)), theta)
+        e = np.full(ok.shape, np.nan)
+        e[ok] = wrapped(robot.sew_angle(Q[ok]) - psi[i])
+        e0, e1 = e, np.roll(e, -1, axis=0)
+        both = np.isfinite(e0) & np.isfinite(e1)
+        with np.errstate(invalid="ignore"):
+            crossings = both & (e0 * e1 <= 0) & (np.abs(e0 - e1) < np.pi)
+            # a local minimum of |e| under 1e-4 without a crossing: too close to call
+            e_n, e_p = np.roll(e, -1, 0), np.roll(e, 1, 0)
+            touch = (np.abs(e) < 1e-4) & (np.abs(e) <= np.abs(e_n)) & (np.abs(e) <= np.abs(e_p)) & \
+                ~crossings & ~np.roll(crossings, 1, 0)
+        if touch.any():
+            continue
+        compared += 1
+        assert (~sol.is_ls[i]).sum() == crossings.sum(), i
+    assert compared >= 10
+
+
+def test_psi_search_one_pose_alone_and_in_a_stack_give_the_same_bits():
+    robot = geoik.robot("franka_panda")
+    q = sample_q(robot, 6, np.random.default_rng(33))
+    R, p = robot.fk(q)
+    psi = robot.sew_angle(q)
+    stack = robot.ik(R, p, psi=psi)
+    for i in range(6):
+        one = robot.ik(R[i], p[i], psi=float(psi[i]))
+        assert one.q.tobytes() == stack.q[i].tobytes()
+        assert one.is_ls.tobytes() == stack.is_ls[i].tobytes()
+
+
+def test_psi_search_beyond_reach_returns_flagged_nan_rows():
+    robot = geoik.robot("franka_panda")
+    R, p = robot.fk(np.full(7, 0.3))
+    sol = robot.ik(R, p + np.array([2.0, 0.0, 0.0]), psi=0.0)
+    assert sol.q.shape == (16, 7) and sol.is_ls.all() and np.isnan(sol.q).all()
 
 
 # Bad input -------------------------------------------------------------------------------------
@@ -365,10 +447,12 @@ def test_bad_input_errors():
         seven.ik(R, p, locked={1: 0.0, 2: 0.0})
     with pytest.raises(ValueError, match="must be finite"):
         seven.ik(R, p, locked={2: np.inf})
-    with pytest.raises(ValueError, match=r"solved for SRS arms .* this arm is not one: 'axes 6 and 7 intersect'"):
-        panda.ik(*panda.fk(np.full(7, 0.3)), psi=0.0)
-    with pytest.raises(ValueError, match="solved for SRS arms"):
-        panda.sew_angle(np.zeros(7))
+    rizon = geoik.robot("flexiv_rizon4")  # neither SRS nor an end joint that leaves a family
+    with pytest.raises(ValueError, match=r"solved for SRS arms .* this arm is neither"):
+        rizon.ik(*rizon.fk(np.full(7, 0.3)), psi=0.0)
+    assert np.isfinite(rizon.sew_angle(np.zeros(7)))  # defined on every arm (sew.py's points)
+    with pytest.raises(ValueError, match=r"Expected `q` to have shape \(7,\)"):
+        panda.sew_angle(np.zeros(6))
     with pytest.raises(ValueError, match=r"Expected `q` to have shape \(7,\)"):
         seven.sew_angle(np.zeros(6))
     with pytest.raises(ValueError, match="`n` must be a positive integer"):

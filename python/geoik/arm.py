@@ -499,7 +499,8 @@ class Robot7(SevenDofRobot, Robot):
 
     def __repr__(self):
         what = repr(self.name) if self.name else "7 joints"
-        fam = f"family={self.family.name!r} (exact)" if self.family else "no psi family (locked= only)"
+        fam = f"family={self.family.name!r} (exact)" if self.family else \
+            f"psi by a search over q[{self.end_lock.joint}]" if self.end_lock else "locked= only"
         return f"Robot({what}, {fam})"
 
     def __reduce__(self):
@@ -507,7 +508,9 @@ class Robot7(SevenDofRobot, Robot):
 
     @property
     def max_solutions(self):
-        return 8
+        """Rows of ik(..., psi=): 8 on an SRS arm, 16 where psi is searched."""
+        from .sew_search import ROWS
+        return ROWS if self.psi_method == "search" else 8
 
     def _seven_only(self, what):
         def refuse(*args, **kwargs):

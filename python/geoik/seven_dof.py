@@ -28,6 +28,9 @@ from . import limits as lim
 from .families import Condition, Family, Fit, NEAR_GAP, EXACT_GAP, classify
 from .kinematics import Kinematics
 from .results import IKSolution, IKSolutions
+from .sew import SewPoints, sew_angle as sew_angle_of
+from .sew_search import EndLock, PsiSearch
+from .sew_search import ROWS as SEARCH_ROWS
 
 TWO_PI = 2 * np.pi
 _new_tuple = tuple.__new__
@@ -51,7 +54,7 @@ LOCK_SAMPLES = 72       # the locked-joint search of ik_closest on non-SRS arms
 class IKChoice7(NamedTuple):
     """ik_closest on a 7R arm: q (..., 7) rad within the limits, is_ls (...), branch (...)
     (-1 if none), distance (...) to the seed (inf if none), and the redundancy value of the
-    answer: psi (...) (rad; NaN where searched by a locked joint) and, for the locked-joint
+    answer: psi (...) (rad, its sew_angle; NaN where none) and, for the locked-joint
     search, locked_joint (the joint searched, -1 for psi)."""
     q: np.ndarray
     is_ls: np.ndarray
@@ -196,8 +199,27 @@ class SevenDofRobot:
         self.sew_t = None if sew_t is None else v.fixed(sew_t, "sew_t", (3,))
         self._solvers = {}
         self._locked = {}
+        self._sew_points = SewPoints(kin)
+        self.end_lock = None if self.exact else _end_lock(kin)
+        self.psi_method = "srs" if self.exact else None if self.end_lock is None else "search"
 
     # The SEW angle -------------------------------------------------------------------------
+
+    def _sew_vectors(self, kind):
+        r = np.array(DEFAULT_R[kind] if self.sew_r is None else self.sew_r, dtype=float)
+        t = np.array(DEFAULT_T if self.sew_t is None else self.sew_t, dtype=float)
+        return r, t
+
+    def _psi_solver(self, sew=None):
+        """The solver of ik(..., psi=) for the SEW kind sew (default robot.sew): the C++ SRS
+        solver, or the search over an end joint (sew_search.PsiSearch)."""
+        if self.psi_method != "search":
+            return self._srs(sew)
+        kind = self.sew if sew is None else _check_sew(sew)
+        if ("search", kind) not in self._solvers:
+            self._solvers["search", kind] = PsiSearch(self.end_lock, self._sew_points, kind,
+                                                      *self._sew_vectors(kind))
+        return self._solvers["search", kind]
 
     def _srs(self, sew=None):
         """The C++ SRS solver for the SEW kind sew (default: robot.sew)."""
@@ -206,8 +228,9 @@ class SevenDofRobot:
             worst = max(self.classification.conditions, key=lambda c: c.gap)
             raise ValueError(
                 "psi (the SEW angle) is solved for SRS arms (axes 1, 2, 3 meeting in the "
-                "shoulder, 5, 6, 7 in the wrist, axis 4 normal to their plane); this arm is "
-                f"not one: '{worst.what}' fails by {worst.gap:.3g} of its size. Use "
+                "shoulder, 5, 6, 7 in the wrist, axis 4 normal to their plane) and, by a "
+                "search, for arms whose first or last joint held leaves a 6R family; this arm "
+                f"is neither: SRS's '{worst.what}' fails by {worst.gap:.3g} of its size. Use "
                 "locked={joint: angle}, or ik_closest, which searches a locked joint")
         if kind not in self._solvers:
             r = np.array(DEFAULT_R[kind] if self.sew_r is None else self.sew_r, dtype=float)
@@ -218,10 +241,15 @@ class SevenDofRobot:
 
     def sew_angle(self, q, sew=None):
         """The SEW angle (rad, [-pi, pi]) of q (7,) or (..., 7), for the SEW kind sew (default
-        robot.sew): ik(fk(q), psi=sew_angle(q)) holds q among its rows. SRS arms only."""
-        solver = self._srs(sew)
+        robot.sew): ik(fk(q), psi=sew_angle(q)) holds q among its rows. On an SRS arm, its
+        solver's (srs.hpp); on any other, from the points of sew.py (NaN where W is at S)."""
         q, leading = v.stacked(q, "q", (7,))
-        out = solver.sew_angle(q)
+        if self.family is not None:
+            out = self._srs(sew).sew_angle(q)
+        else:
+            kind = self.sew if sew is None else _check_sew(sew)
+            R, p = self.fk(q)
+            out = sew_angle_of(self._sew_points, q, R, p, kind, *self._sew_vectors(kind))
         return out.reshape(leading) if leading else float(out[0])
 
     # IK ------------------------------------------------------------------------------------
@@ -233,10 +261,13 @@ class SevenDofRobot:
 
         psi: the SEW angle (rad), a float or one per pose (an array of the poses' leading
         shape); sew: "stereographic" (default robot.sew) or "conventional". Returns
-        IKSolutions, q (..., 8, 7) and is_ls (..., 8): solution 4*b_elbow + 2*b_shoulder +
-        b_wrist, every row filled for a pose within reach; beyond it, least-squares rows
-        (the arm aimed at the wrist centre), flagged. A row that holds no solution is NaN,
-        flagged. SRS arms only (robot.family).
+        IKSolutions, q (..., 8, 7) and is_ls (..., 8) on an SRS arm (robot.psi_method "srs"):
+        solution 4*b_elbow + 2*b_shoulder + b_wrist, every row filled for a pose within
+        reach; beyond it, least-squares rows (the arm aimed at the wrist centre), flagged. A
+        row that holds no solution is NaN, flagged. On an arm whose first or last joint held
+        leaves a 6R family (psi_method "search": Panda, FR3, Gen3, xArm 7), a search over that
+        joint (sew_search.py): q (..., 16, 7), the solutions found sorted by the held joint's
+        angle, then NaN rows, flagged (no least-squares rows).
         locked: {j: angle}, joint j (0-based) held at angle (rad): the other six joints by
         the 6R family that solves them (Robot.ik's rows: (..., M, 7), M that family's
         max_solutions, q[..., j] = angle); where no registered 6R family solves the locked
@@ -269,14 +300,14 @@ class SevenDofRobot:
             joint, angle = _check_locked(locked)
             Q, is_ls = self._lock(joint, angle).ik(R, p)
         else:
-            solver = self._srs(sew)
+            solver = self._psi_solver(sew)
             a = v.as_float_array(psi, "psi")
             if a.shape not in ((),) + ((leading,) if leading else ()):
                 wanted = "a float" + (f" or shape {leading}" if leading else "")
                 raise ValueError(f"Expected `psi` to be {wanted}, got shape {a.shape}")
             v.check_finite(a, "psi")
             a = np.ascontiguousarray(np.broadcast_to(a, leading).reshape(-1), dtype=float)
-            Q, is_ls = solver.ik(R, p, a)
+            Q, is_ls = solver.ik(R, p, a) if self.family is not None else solver.solve(R, p, a)
         if valid is not None:
             Q[~valid], is_ls[~valid] = np.nan, True
         M = Q.shape[1]
@@ -325,17 +356,15 @@ class SevenDofRobot:
             Q, ls = self._srs(sew).ik(np.ascontiguousarray(Rs), np.ascontiguousarray(ps), values)
             return values, Q, ls
         joint = self._lock_joint() if locked_joint is None else _check_joint(locked_joint)
-        Qs, Ls = [], []
-        for a in values:
-            Q, ls = self._lock(joint, a).ik(R[None], p[None])
-            Qs.append(Q[0]), Ls.append(ls[0])
-        return values, np.array(Qs), np.array(Ls)
+        return (values,) + self._locked_stack(R, p, joint, values)
 
     @functools.lru_cache(maxsize=None)
     def _lock_joint(self):
         """The joint whose locking leaves a 6R arm some family solves (the last joint first,
         then the first, then the others), for the searches of non-SRS arms; where none does,
         the last, solved by the general 6R method."""
+        if self.end_lock is not None:
+            return self.end_lock.joint
         for j in (6, 0, 1, 2, 3, 4, 5):
             try:
                 _Locked(self, j, 0.3, families_only=True)
@@ -379,6 +408,10 @@ class SevenDofRobot:
         q, ls, br, dist, val = (np.array(x) for x in zip(*out))
         shape = lambda a, extra=(): a.reshape(leading + extra)
         psi = val if srs else np.full_like(val, np.nan)
+        if not srs:  # the answer's SEW angle (sew.py's points)
+            found = np.isfinite(q[:, 0])
+            if found.any():
+                psi[found] = self.sew_angle(q[found], sew)
         return IKChoice7(shape(q, (7,)), shape(ls), shape(br), shape(dist), shape(psi), joint)
 
     def _closest_one(self, R, p, seed, metric, weights, sew, joint):
@@ -436,11 +469,30 @@ class SevenDofRobot:
         return q, bool(is_ls), int(branch), float(dist), float(wrap_angle(value) if period else value)
 
     def _locked_stack(self, R, p, joint, values):
+        """Every solution of one pose at the locked angles values (K,): (Q (K, M, 7),
+        is_ls (K, M)); by one stack solve where the joint is robot.end_lock's."""
+        lock = self.end_lock
+        if lock is not None and joint == lock.joint:
+            K = len(values)
+            Q, ok = lock.solve(np.broadcast_to(R, (K, 3, 3)), np.broadcast_to(p, (K, 3)),
+                               np.asarray(values, dtype=float))
+            return Q, ~ok
         Qs, Ls = [], []
         for a in values:
             Q, ls = self._lock(joint, a).ik(R[None], p[None])
             Qs.append(Q[0]), Ls.append(ls[0])
         return np.array(Qs), np.array(Ls)
+
+
+def _end_lock(kin):
+    """The EndLock of q[6] or else q[0] (the first whose held arm a 6R family solves), or
+    None."""
+    for joint in (6, 0):
+        try:
+            return EndLock(kin, joint)
+        except ValueError:
+            pass
+    return None
 
 
 def wrap_angle(a):
