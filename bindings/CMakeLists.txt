@@ -40,3 +40,8 @@ endforeach()
 pybind11_add_module(_general_6r MODULE general_6r.cpp)
 target_link_libraries(_general_6r PRIVATE geoik::geoik)
 install(TARGETS _general_6r DESTINATION geoik)
+
+# psi on 7R arms that are not SRS: its own module, built once (bindings/sew_search.cpp says why).
+pybind11_add_module(_sew_search MODULE sew_search.cpp)
+target_link_libraries(_sew_search PRIVATE geoik::geoik Threads::Threads)
+install(TARGETS _sew_search DESTINATION geoik)

@@ -5,24 +5,11 @@
 
 #include <geoik/families/srs.hpp>
 
+#include "sew_from.hpp"
+
 namespace {
 
-/// The SEW angle's kind and vectors from Python ("conventional" or "stereographic", r, t).
-geoik::Sew<double> sew_from(const std::string& kind, const Array& r, const Array& t) {
-  geoik::Sew<double> s;
-  if (kind == "conventional")
-    s.kind = geoik::SewKind::conventional;
-  else if (kind == "stereographic")
-    s.kind = geoik::SewKind::stereographic;
-  else
-    throw py::value_error("_core: the SEW kind must be 'conventional' or 'stereographic'");
-  s.r = vec3(r, "r"), s.t = vec3(t, "t");
-  try {
-    return s.normalised();
-  } catch (const std::invalid_argument& e) {
-    throw py::value_error(e.what());
-  }
-}
+using geoik_bindings::sew_from;
 
 /// An SRS arm's solver for one SEW choice, double precision.
 struct SRSIK {

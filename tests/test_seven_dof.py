@@ -311,13 +311,18 @@ def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family):
     assert found >= (5 if near else 6)
 
 
-def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint():
-    robot = geoik.robot("franka_panda")
+@pytest.mark.parametrize("name", ["franka_panda", "ufactory_xarm7"])
+def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint(name):
+    """Seeded at the generating q, the answer is that q (the xArm 7's held arm is near its
+    family: each sample's rows are refined on it), its pose exact; psi its SEW angle."""
+    robot = geoik.robot(name)
     q = sample_q(robot, 1, np.random.default_rng(19))[0]
     R, p = robot.fk(q)
     c = robot.ik_closest(R, p, q_seed=q)
     assert c.locked_joint == 6 and abs(c.psi - robot.sew_angle(c.q)) == 0
     assert c.distance < 1e-9 and np.abs(c.q - q).max() < 1e-9
+    R_c, p_c = robot.fk(c.q)
+    assert np.abs(p_c - p).max() < 1e-12 * robot.size and np.abs(R_c - R).max() < 1e-12
 
 
 def test_a_locked_arm_no_family_solves_is_a_general_6r():
@@ -340,14 +345,15 @@ def test_a_locked_arm_no_family_solves_is_a_general_6r():
 
 # psi by a search over an end joint (sew_search.py) ---------------------------------------------
 
-SEARCH_ARMS = ["franka_panda", "franka_fr3"]
+SEARCH_ARMS = ["franka_panda", "franka_fr3", "ufactory_xarm7"]  # the xArm 7: near, polished
 
 
 @pytest.mark.parametrize("name", SEARCH_ARMS)
 def test_psi_search_recovers_each_q_from_its_own_sew_angle(name):
     """300 q within the limits, each solved from its own psi: the generating q among the
-    rows for at least 98% (measured: 98.7% and 99.3%; the misses are next to a fold of the
-    held arm, docs/seven_dof.md), and every row flagged exact reproduces the pose and psi."""
+    rows for at least 99% (measured: 99.7% on the Panda, 100% on the FR3 and xArm 7; what
+    the search can miss: docs/seven_dof.md), and every row flagged exact reproduces the pose
+    and psi."""
     robot = geoik.robot(name)
     assert robot.psi_method == "search" and robot.end_lock.joint == 6
     q = sample_q(robot, 300, np.random.default_rng(31))
@@ -358,7 +364,7 @@ def test_psi_search_recovers_each_q_from_its_own_sew_angle(name):
     exact = ~sol.is_ls
     assert np.all(np.isnan(sol.q[~exact])) and np.all(np.isfinite(sol.q[exact]))
     gap = np.where(exact, joint_gap(sol.q, q), np.inf).min(1)
-    assert np.mean(gap < 1e-9) >= 0.98
+    assert np.mean(gap < 1e-9) >= 0.99
     e_p, e_R = pose_errors(robot, np.where(exact[..., None], sol.q, 0.0), R, p)
     assert e_p[exact].max() < 1e-12 * robot.size and e_R[exact].max() < 1e-12
     e_psi = wrapped(robot.sew_angle(sol.q[exact]) - np.repeat(psi, 16)[exact.ravel()])
@@ -450,7 +456,11 @@ def test_bad_input_errors():
     rizon = geoik.robot("flexiv_rizon4")  # neither SRS nor an end joint that leaves a family
     with pytest.raises(ValueError, match=r"solved for SRS arms .* this arm is neither"):
         rizon.ik(*rizon.fk(np.full(7, 0.3)), psi=0.0)
-    assert np.isfinite(rizon.sew_angle(np.zeros(7)))  # defined on every arm (sew.py's points)
+    assert np.isfinite(rizon.sew_angle(np.zeros(7)))  # defined on every arm (sew_search.hpp's SewPoints)
+    gen3 = geoik.robot("kinova_gen3")  # q7 held leaves a 6R arm 1-2 cm from its family's
+    assert gen3.psi_method is None and gen3.end_lock is None
+    with pytest.raises(ValueError, match="this arm is neither"):
+        gen3.ik(*gen3.fk(np.full(7, 0.3)), psi=0.0)
     with pytest.raises(ValueError, match=r"Expected `q` to have shape \(7,\)"):
         panda.sew_angle(np.zeros(6))
     with pytest.raises(ValueError, match=r"Expected `q` to have shape \(7,\)"):

@@ -186,7 +186,10 @@ class Robot:
     def manipulability(self, q):
         """Yoshikawa's measure sqrt(det(J J^T)) (...): 0 at a singularity. J mixes metres and
         radians, so compare it only between poses of one arm."""
-        return np.abs(np.linalg.det(self.jacobian(q)))
+        J = self.jacobian(q)
+        if self.dof == 6:  # |det J|, the same measure, without forming J J^T
+            return np.abs(np.linalg.det(J))
+        return np.sqrt(np.maximum(np.linalg.det(J @ np.swapaxes(J, -1, -2)), 0.0))
 
     def min_singular_value(self, q):
         """Smallest singular value of J (...): how far q is from losing a direction of motion."""
@@ -500,7 +503,8 @@ class Robot7(SevenDofRobot, Robot):
     def __repr__(self):
         what = repr(self.name) if self.name else "7 joints"
         fam = f"family={self.family.name!r} (exact)" if self.family else \
-            f"psi by a search over q[{self.end_lock.joint}]" if self.end_lock else "locked= only"
+            f"psi by a search over q[{self.end_lock.joint}]" if self.psi_method == "search" \
+            else "locked= only"
         return f"Robot({what}, {fam})"
 
     def __reduce__(self):

@@ -1,4 +1,5 @@
-"""The geometric Jacobian of a 6R arm (the UR family's singular measures: geoik::ur_measures)."""
+"""The geometric Jacobian of a 6R or 7R arm (the UR family's singular measures:
+geoik::ur_measures; the 7R search's polish: sew_search.py)."""
 
 import numpy as np
 
@@ -7,13 +8,13 @@ from .kinematics import rot_stack
 
 
 def frames(kin, q):
-    """Joint axes and origins in the base frame at q (..., 6): h (..., 6, 3) and p (..., 6, 3),
-    and the tool point p_0T (..., 3)."""
+    """Joint axes and origins in the base frame at q (..., n), n = kin.dof: h (..., n, 3) and
+    p (..., n, 3), and the tool point p_0T (..., 3)."""
     q = np.asarray(q)
     R = np.broadcast_to(np.eye(3), q.shape[:-1] + (3, 3))
     p = np.broadcast_to(kin.P[:, 0], q.shape[:-1] + (3,))
     h_out, p_out = [], []
-    for i in range(6):
+    for i in range(kin.dof):
         h_out.append(R @ kin.H[:, i])
         p_out.append(p)
         R = R @ rot_stack(kin.H[:, i], q[..., i])
@@ -22,11 +23,11 @@ def frames(kin, q):
 
 
 def jacobian(kin, q):
-    """J (..., 6, 6) at q (6,) or (..., 6): rows 0-2 the tool point's linear velocity, rows
-    3-5 the angular velocity, both in the base frame, per unit joint rate; column i is
-    [h_i x (p_0T - p_i); h_i]."""
-    q, leading = v.stacked(q, "q", (6,))
+    """J (..., 6, n) at q (n,) or (..., n), n = kin.dof: rows 0-2 the tool point's linear
+    velocity, rows 3-5 the angular velocity, both in the base frame, per unit joint rate;
+    column i is [h_i x (p_0T - p_i); h_i]."""
+    q, leading = v.stacked(q, "q", (kin.dof,))
     h, p, p_T = frames(kin, q)
     linear = np.cross(h, p_T[:, None, :] - p)
     J = np.concatenate([linear, h], axis=-1).swapaxes(-1, -2)
-    return J.reshape(leading + (6, 6))
+    return J.reshape(leading + (6, kin.dof))

@@ -28,9 +28,8 @@ from . import limits as lim
 from .families import Condition, Family, Fit, NEAR_GAP, EXACT_GAP, classify
 from .kinematics import Kinematics
 from .results import IKSolution, IKSolutions
-from .sew import SewPoints, sew_angle as sew_angle_of
-from .sew_search import EndLock, PsiSearch
-from .sew_search import ROWS as SEARCH_ROWS
+from . import _sew_search
+from .sew_search import EndLock, PsiSearch, SEARCH_FAMILIES
 
 TWO_PI = 2 * np.pi
 _new_tuple = tuple.__new__
@@ -199,9 +198,10 @@ class SevenDofRobot:
         self.sew_t = None if sew_t is None else v.fixed(sew_t, "sew_t", (3,))
         self._solvers = {}
         self._locked = {}
-        self._sew_points = SewPoints(kin)
         self.end_lock = None if self.exact else _end_lock(kin)
-        self.psi_method = "srs" if self.exact else None if self.end_lock is None else "search"
+        searched = self.end_lock is not None and \
+            self.end_lock.robot.family.name in SEARCH_FAMILIES
+        self.psi_method = "srs" if self.exact else "search" if searched else None
 
     # The SEW angle -------------------------------------------------------------------------
 
@@ -217,7 +217,7 @@ class SevenDofRobot:
             return self._srs(sew)
         kind = self.sew if sew is None else _check_sew(sew)
         if ("search", kind) not in self._solvers:
-            self._solvers["search", kind] = PsiSearch(self.end_lock, self._sew_points, kind,
+            self._solvers["search", kind] = PsiSearch(self.end_lock, self.kin, kind,
                                                       *self._sew_vectors(kind))
         return self._solvers["search", kind]
 
@@ -242,14 +242,20 @@ class SevenDofRobot:
     def sew_angle(self, q, sew=None):
         """The SEW angle (rad, [-pi, pi]) of q (7,) or (..., 7), for the SEW kind sew (default
         robot.sew): ik(fk(q), psi=sew_angle(q)) holds q among its rows. On an SRS arm, its
-        solver's (srs.hpp); on any other, from the points of sew.py (NaN where W is at S)."""
+        solver's (srs.hpp); on any other, from sew_search.hpp's SewPoints (NaN where W is
+        at S)."""
         q, leading = v.stacked(q, "q", (7,))
         if self.family is not None:
             out = self._srs(sew).sew_angle(q)
-        else:
+        elif self.psi_method == "search":
+            out = self._psi_solver(sew).sew_angle(q)
+        else:  # the same points and angle as the search's, for the arms it does not take
             kind = self.sew if sew is None else _check_sew(sew)
-            R, p = self.fk(q)
-            out = sew_angle_of(self._sew_points, q, R, p, kind, *self._sew_vectors(kind))
+            if ("sew", kind) not in self._solvers:
+                k = self.kin
+                self._solvers["sew", kind] = _sew_search.Sew7(k.H, k.P, k.R_6T, kind,
+                                                              *self._sew_vectors(kind))
+            out = self._solvers["sew", kind].sew_angle(q)
         return out.reshape(leading) if leading else float(out[0])
 
     # IK ------------------------------------------------------------------------------------
@@ -273,7 +279,9 @@ class SevenDofRobot:
         max_solutions, q[..., j] = angle); where no registered 6R family solves the locked
         arm from the base or the tool, the general 6R method (16 rows).
         Poses, on_invalid and project_rotation as for the 6R Robot.ik; branch=b returns
-        IKSolution (row b alone). threads is accepted for the 6R signature (one thread).
+        IKSolution (row b alone). threads: the search's threads for a stack (default all
+        cores, at least 16 poses each); the SRS and locked solves take it for the 6R
+        signature and run on one.
         """
         # One float64 pose and a float psi with the defaults: all in C++ (ik_one returns None
         # for anything it does not take, which then gets the checks and their messages).
@@ -307,7 +315,8 @@ class SevenDofRobot:
                 raise ValueError(f"Expected `psi` to be {wanted}, got shape {a.shape}")
             v.check_finite(a, "psi")
             a = np.ascontiguousarray(np.broadcast_to(a, leading).reshape(-1), dtype=float)
-            Q, is_ls = solver.ik(R, p, a) if self.family is not None else solver.solve(R, p, a)
+            Q, is_ls = solver.ik(R, p, a) if self.family is not None else \
+                solver.solve(R, p, a, pose_in.threads(threads))
         if valid is not None:
             Q[~valid], is_ls[~valid] = np.nan, True
         M = Q.shape[1]
@@ -408,7 +417,7 @@ class SevenDofRobot:
         q, ls, br, dist, val = (np.array(x) for x in zip(*out))
         shape = lambda a, extra=(): a.reshape(leading + extra)
         psi = val if srs else np.full_like(val, np.nan)
-        if not srs:  # the answer's SEW angle (sew.py's points)
+        if not srs:  # the answer's SEW angle (sew_search.hpp's points)
             found = np.isfinite(q[:, 0])
             if found.any():
                 psi[found] = self.sew_angle(q[found], sew)
@@ -475,7 +484,7 @@ class SevenDofRobot:
         if lock is not None and joint == lock.joint:
             K = len(values)
             Q, ok = lock.solve(np.broadcast_to(R, (K, 3, 3)), np.broadcast_to(p, (K, 3)),
-                               np.asarray(values, dtype=float))
+                               np.asarray(values, dtype=float), exact=True)
             return Q, ~ok
         Qs, Ls = [], []
         for a in values:

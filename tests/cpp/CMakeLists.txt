@@ -2,7 +2,7 @@
 # The families and the shared pieces in one program; the general 6R solver apart, double and
 # float each in a program of its own, so that the build runs them on two cores: its fixed-size
 # 24x24 eigenproblem is 5.7 CPU minutes of compile under the sanitizers (both scalars).
-add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp)
+add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp test_sew_search.cpp)
 add_executable(geoik_test_general_6r test_general_6r.cpp)
 add_executable(geoik_test_general_6r_float test_general_6r_float.cpp)
 set(GEOIK_TESTS geoik_test_core geoik_test_general_6r geoik_test_general_6r_float)

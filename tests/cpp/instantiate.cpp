@@ -1,6 +1,7 @@
 // Explicit instantiation compiles every template for both scalars, used or not: a check of
 // the compile alone (tests/cpp/CMakeLists.txt builds it without the sanitizers, at -O0).
 #include <geoik/geoik.hpp>
+#include <geoik/families/sew_search.hpp>
 #include <geoik/quartic.hpp>
 #include <geoik/sp5.hpp>
 #include <geoik/sp6.hpp>
@@ -48,6 +49,12 @@ template class NearFamilySolver<URFamily, float>;
 template class NearFamilySolver<URFamily, double>;
 template class SphericalTwoIntersectingSolver<float>;
 template class SphericalTwoIntersectingSolver<double>;
+template class SewPoints<float>;
+template class SewPoints<double>;
+template class SewSearch<SphericalTwoIntersectingSolver<float>, float>;
+template class SewSearch<SphericalTwoIntersectingSolver<double>, double>;
+template struct EndLock<float>;
+template struct EndLock<double>;
 template class NearFamilySolver<SphericalTwoIntersectingFamily, double>;
 template Formed<float, 6> URFamily::form(const Kinematics<float>&, double);
 template Formed<double, 6> URFamily::form(const Kinematics<double>&, double);

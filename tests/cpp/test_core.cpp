@@ -543,6 +543,7 @@ template <typename T> void test_sp56(double res_tol, double angle_tol, int max_f
 }
 
 namespace geoik { void test_srs(); }  // test_srs.cpp
+namespace geoik { void test_sew_search(); }  // test_sew_search.cpp
 
 int main() {
   test_closest();
@@ -557,6 +558,7 @@ int main() {
   test_nan<float>();
   test_families();  // test_families.cpp: the contract of every registered family
   test_srs();       // test_srs.cpp: the 7-joint SRS family
+  test_sew_search();  // test_sew_search.cpp: psi on a 7R arm by the search over q7
   test_refine();
   test_calibrated<double>(1e-12, 1e-9, 0.99);
   test_calibrated<float>(8e-6, 1e-3, 0.98);

@@ -238,6 +238,11 @@ EIGEN_STRONG_INLINE V3<T, P> rotate(const Vec3<T>& k, const CS<T, P>& a, const V
   return rotate(k, a, V3<T, P>::all(v));
 }
 
+/// A mask's complement.
+template <typename T, typename P> Pack<T, P> lnot(Pack<T, P> m) {
+  return less(select(m, Pack<T, P>::all(T(1)), Pack<T, P>::all(T(0))), Pack<T, P>::all(T(0.5)));
+}
+
 }  // namespace lanes
 }  // namespace geoik
 

@@ -1,4 +1,5 @@
-/// Robot presets: the Universal Robots arms, from UR's published DH parameters.
+/// Robot presets: the Universal Robots arms, from UR's published DH parameters, and the
+/// Franka Panda (a 7-joint arm for the 7R searches), from Franka's.
 #pragma once
 
 #include <array>
@@ -72,5 +73,23 @@ template <typename T> Kinematics<T> ur12e() { return ur_kin<T>(ur_models[7]); }
 template <typename T> Kinematics<T> ur16e() { return ur_kin<T>(ur_models[8]); }
 template <typename T> Kinematics<T> ur20() { return ur_kin<T>(ur_models[9]); }
 template <typename T> Kinematics<T> ur30() { return ur_kin<T>(ur_models[10]); }
+
+/// The Franka Panda (FER) at q = 0, written out exactly from Franka's modified DH table (a4 =
+/// 0.0825, a5 = -0.0825, d1 = 0.333, d3 = 0.316, d5 = 0.384, a7 = 0.088, flange d = 0.107;
+/// the frames of python/geoik/data/urdf7/franka_panda.urdf, from franka_description):
+///   H = [ez, ey, ez, -ey, ez, -ey, -ez],
+///   P = [0.333 ez, 0, 0.316 ez, 0.0825 ex, -0.0825 ex + 0.384 ez, 0, 0.088 ex, -0.107 ez],
+///   R_7T = diag(1, -1, -1).
+template <typename T> Kinematics<T, 7> franka_panda() {
+  Kinematics<T, 7> k;
+  k.H << 0, 0, 0, 0, 0, 0, 0,
+         0, 1, 0, -1, 0, -1, 0,
+         1, 0, 1, 0, 1, 0, -1;
+  k.P << 0, 0, 0, T(0.0825), T(-0.0825), 0, T(0.088), 0,
+         0, 0, 0, 0, 0, 0, 0, 0,
+         T(0.333), 0, T(0.316), 0, T(0.384), 0, 0, T(-0.107);
+  k.R_6T << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  return k;
+}
 
 }  // namespace geoik::robots

@@ -85,11 +85,6 @@ void error_and_jacobian(const Kinematics<T>& kin, const PoseIn<T, P>& target,
   }
 }
 
-/// A mask's complement.
-template <typename T, typename P> Pack<T, P> lnot(Pack<T, P> m) {
-  return less(select(m, Pack<T, P>::all(T(1)), Pack<T, P>::all(T(0))), Pack<T, P>::all(T(0.5)));
-}
-
 template <typename T, typename P = typename Pack<T>::Packet> struct RefinementLanes {
   Joints<T, P> q;  // not wrapped
   Pack<T, P> position_error, orientation_error, iterations, converged;  // converged: a mask

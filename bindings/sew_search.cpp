@@ -1,0 +1,163 @@
+/// geoik._sew_search: psi on 7R arms that are not SRS, by the search over an end joint
+/// (geoik/families/sew_search.hpp), and the SEW angle of any 7R arm. A module of its own,
+/// built once for the target's baseline: the search is scalar code around the held arm's
+/// lane solves, and built into every instruction set's geoik._core it would have added its
+/// compile time three times.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <string>
+
+#include <geoik/families/spherical.hpp>
+#include <geoik/families/spherical_two_intersecting.hpp>
+#include <geoik/families/sew_search.hpp>
+
+#include "arrays.hpp"
+#include "sew_from.hpp"
+
+namespace py = pybind11;
+using namespace geoik;
+using geoik_bindings::Array;
+using geoik_bindings::kinematics;
+using geoik_bindings::parallel_chunks;
+using geoik_bindings::require_shape;
+using geoik_bindings::sew_from;
+using geoik_bindings::vec3;
+
+namespace {
+
+using Q7 = Eigen::Matrix<double, 7, 1>;
+
+/// The search of one arm and SEW choice, whatever the held arm's family.
+struct Search {
+  virtual ~Search() = default;
+  virtual void solve(std::ptrdiff_t n, const double* R, const double* p, const double* psi,
+                     double* Q, bool* is_ls) const = 0;
+  virtual double sew_angle(const double* q) const = 0;
+};
+
+template <typename F> struct SearchOf final : Search {
+  SewSearch<typename F::template Solver<double>, double> search;
+  SearchOf(typename F::template Solver<double> solver, const EndLock<double>& lock,
+           const Kinematics<double, 7>& kin, const Sew<double>& sew, bool near,
+           SewSearchOptions o)
+      : search(std::move(solver), lock, kin, sew, near, o) {}
+  void solve(std::ptrdiff_t n, const double* R, const double* p, const double* psi, double* Q,
+             bool* is_ls) const override {
+    search.solve(n, R, p, psi, Q, is_ls);
+  }
+  double sew_angle(const double* q) const override { return search.sew_angle(q); }
+};
+
+struct PySearch {
+  std::unique_ptr<Search> s;
+  static constexpr int rows = 16;
+
+  /// n poses with n angles: Q (n, 16, 7), is_ls (n, 16); threads for the stack.
+  py::tuple ik(const Array& R, const Array& p, const Array& psi, int threads) const {
+    require_shape(R, {-1, 3, 3}, "R");
+    const py::ssize_t n = R.shape(0);
+    require_shape(p, {n, 3}, "p");
+    require_shape(psi, {n}, "psi");
+    if (threads < 1) throw py::value_error("_sew_search: threads must be at least 1");
+    Array Q({n, py::ssize_t(rows), py::ssize_t(7)});
+    py::array_t<bool> is_ls({n, py::ssize_t(rows)});
+    const double *R_in = R.data(), *p_in = p.data(), *a_in = psi.data();
+    double* q_out = Q.mutable_data();
+    bool* ls_out = is_ls.mutable_data();
+    {
+      py::gil_scoped_release release;
+      parallel_chunks(n, threads, 16, 1, [&](py::ssize_t b, py::ssize_t e) {
+        s->solve(e - b, R_in + 9 * b, p_in + 3 * b, a_in + b, q_out + 7 * rows * b, ls_out + rows * b);
+      });
+    }
+    return py::make_tuple(Q, is_ls);
+  }
+
+  Array sew_angle(const Array& q) const {
+    require_shape(q, {-1, 7}, "q");
+    Array out(q.shape(0));
+    for (py::ssize_t i = 0; i < q.shape(0); ++i) out.mutable_data()[i] = s->sew_angle(q.data() + 7 * i);
+    return out;
+  }
+};
+
+/// The SEW angle of any 7R arm (SewPoints), for the arms the search does not take.
+struct PySew {
+  Kinematics<double, 7> kin;
+  SewPoints<double> points;
+  Sew<double> sew;
+  Array sew_angle(const Array& q) const {
+    require_shape(q, {-1, 7}, "q");
+    Array out(q.shape(0));
+    for (py::ssize_t i = 0; i < q.shape(0); ++i) {
+      const Q7 qi(q.data() + 7 * i);
+      const Pose<double> X = fwdkin(kin, qi);
+      out.mutable_data()[i] = points.psi(qi.data(), X.R, X.p, sew);
+    }
+    return out;
+  }
+  /// (S (3,), w_T (3,)): S in the base frame, W in the tool frame.
+  py::tuple sew_points() const {
+    Array S(3), w(3);
+    for (int k = 0; k < 3; ++k) S.mutable_data()[k] = points.S()[k], w.mutable_data()[k] = points.w_T()[k];
+    return py::make_tuple(S, w);
+  }
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_sew_search, m) {
+  m.doc() = "geoik's psi search for 7R arms that are not SRS (use geoik.Robot, which validates inputs).";
+  py::class_<PySearch>(m, "SewSearch")
+      .def("ik", &PySearch::ik, py::arg("R"), py::arg("p"), py::arg("psi"), py::arg("threads") = 1)
+      .def("sew_angle", &PySearch::sew_angle, py::arg("q"));
+  // sew_search(family, H6, P6, R6: the held arm in its family's form; joint, reversed, h, p,
+  // R_7T: the lock; H, P, R_7T: the 7R arm; sew, r, t; near; samples)
+  m.def("sew_search", [](const std::string& family, const Array& H6, const Array& P6,
+                         const Array& R6, int joint, bool reversed, const Array& h,
+                         const Array& p, const Array& R_7T, const Array& H, const Array& P,
+                         const Array& R_T, const std::string& kind, const Array& r,
+                         const Array& t, bool near, int samples) {
+    if (joint != 0 && joint != 6) throw py::value_error("_sew_search: joint must be 0 or 6");
+    EndLock<double> lock;
+    lock.joint = joint, lock.reversed = reversed, lock.h = vec3(h, "h"), lock.p = vec3(p, "p");
+    require_shape(R_7T, {3, 3}, "R_7T");
+    lock.R_7T = Eigen::Map<const geoik_bindings::RowMat<3, 3>>(R_7T.data());
+    const Kinematics<double, 7> kin = kinematics<7>(H, P, R_T);
+    const Sew<double> sew = sew_from(kind, r, t);
+    SewSearchOptions o;
+    o.samples = samples;
+    PySearch out;
+    bool found = false;
+    // The families a held arm falls in where the 7R arm's shoulder or wrist is spherical (every
+    // preset's is spherical_two_intersecting); each family more here adds about 15 s to this
+    // module's compile. Another family: ValueError, and the Python Robot offers locked= only.
+    const auto take = [&](auto f) {
+      using F = decltype(f);
+      if (found || family != F::name) return;
+      found = true;
+      try {
+        out.s = std::make_unique<SearchOf<F>>(F::solver(kinematics(H6, P6, R6)), lock, kin, sew, near, o);
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(e.what());
+      }
+    };
+    take(SphericalTwoIntersectingFamily{});
+    take(SphericalFamily{});
+    if (!found) throw py::value_error("_sew_search: no search for a held arm of family '" + family + "'");
+    return out;
+  }, py::arg("family"), py::arg("H6"), py::arg("P6"), py::arg("R6"), py::arg("joint"),
+     py::arg("reversed"), py::arg("h"), py::arg("p"), py::arg("R_7T"), py::arg("H"),
+     py::arg("P"), py::arg("R_T"), py::arg("sew"), py::arg("r"), py::arg("t"), py::arg("near"),
+     py::arg("samples") = 128);
+  py::class_<PySew>(m, "Sew7")
+      .def(py::init([](const Array& H, const Array& P, const Array& R_T, const std::string& kind,
+                       const Array& r, const Array& t) {
+             const Kinematics<double, 7> kin = kinematics<7>(H, P, R_T);
+             return PySew{kin, SewPoints<double>(kin), sew_from(kind, r, t)};
+           }), py::arg("H"), py::arg("P"), py::arg("R_T"), py::arg("sew"), py::arg("r"), py::arg("t"))
+      .def("sew_angle", &PySew::sew_angle, py::arg("q"))
+      .def("sew_points", &PySew::sew_points);
+}

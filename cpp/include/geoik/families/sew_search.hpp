@@ -1,0 +1,627 @@
+/// 7-joint arms that are not SRS, for a SEW angle psi: a 1-D search over an end joint
+/// (docs/seven_dof.md). Holding q7 (or q1) leaves one fixed 6R arm that a registered family
+/// solves (the Franka Panda and FR3, the UFACTORY xArm 7: their spherical shoulder makes the
+/// other six a spherical-wrist arm seen from the tool) and moves only the pose it must reach,
+/// so every sample of the held angle theta is one solve of that arm. Along each branch b of
+/// it, e_b(theta) = wrap(psi(q(theta)) - psi) is continuous (but where two branches meet at a
+/// fold and leave the arm's reach), and the solutions are its roots:
+///   1. theta at `samples` points round the circle, every branch at each (one stack solve);
+///   2. a sign change of e along a branch (not the jump where e wraps through pi) brackets a
+///      root; a local minimum of |e| with no sign change beside it (what two roots between
+///      two samples leave) is searched by rounds of a finer grid for a dip through zero (two
+///      brackets) or a touch (a double root, kept);
+///   3. where a branch ends between samples, rounds of a finer grid find the end, and the
+///      branch up to there is resampled graded towards it (at a fold the joints move as the
+///      square root of the distance) and scanned as in 2;
+///   4. each bracket refined by the Illinois method on theta; on a near-family arm (a URDF's
+///      pi/2 written 1.5708) the held arm is the family's nominal one and each root is then
+///      polished by Newton on the 7R arm itself (6 pose equations and psi's);
+///   5. roots within 1e-7 rad merged, sorted by the held joint; 16 rows, then NaN, flagged.
+/// No heap; scalar code around the family's lane solves, so a pose's answer is the same bits
+/// alone and in a stack.
+#pragma once
+
+#include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "geoik/families/srs.hpp"
+#include "geoik/family.hpp"
+#include "geoik/kinematics.hpp"
+#include "geoik/lane_io.hpp"
+#include "geoik/rot.hpp"
+
+namespace geoik {
+
+/// The SEW points of a 7R arm that is not SRS: S, the point of axis 1 nearest axis 2 (fixed
+/// in the base); E, the point of axis 4 nearest axis 3 (carried by links 3 and 4); W, the
+/// point of axis 7 nearest axis 6 (fixed in the tool, so the pose fixes it). psi is the angle
+/// about e = (W - S)/|W - S| from the Sew reference x(e) to E - S (NaN where W is at S).
+template <typename T> class SewPoints {
+ public:
+  explicit SewPoints(const Kinematics<T, 7>& kin) {
+    Eigen::Matrix<T, 3, 7> O;  // joint origins at q = 0
+    O.col(0) = kin.P.col(0);
+    for (int i = 1; i < 7; ++i) O.col(i) = O.col(i - 1) + kin.P.col(i);
+    S_ = nearest_on(O.col(0), kin.H.col(0), O.col(1), kin.H.col(1));
+    const Vec3<T> E = nearest_on(O.col(3), kin.H.col(3), O.col(2), kin.H.col(2));
+    const Vec3<T> W = nearest_on(O.col(6), kin.H.col(6), O.col(5), kin.H.col(5));
+    w_T_ = kin.R_6T.transpose() * (W - (O.col(6) + kin.P.col(7)));
+    // E through the chain cut at it: p_01 + R_01 (p_12 + R_12 (p_23 + R_23 p_3E))
+    H_ = kin.H.template leftCols<3>();
+    P_ = kin.P.template leftCols<4>();
+    P_.col(3) += kin.H.col(3) * kin.H.col(3).dot(E - O.col(3));
+  }
+
+  const Vec3<T>& S() const { return S_; }
+  const Vec3<T>& w_T() const { return w_T_; }
+
+  /// E at q (its first three joints).
+  Vec3<T> E(const T* q) const {
+    Vec3<T> v = P_.col(3);
+    for (int j = 2; j >= 0; --j) v = Vec3<T>(P_.col(j)) + rot<T>(Vec3<T>(H_.col(j)), q[j]) * v;
+    return v;
+  }
+
+  /// psi of q (7) whose tool pose is R_0T, p_0T.
+  T psi(const T* q, const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Sew<T>& sew) const {
+    const Vec3<T> d = p_0T + R_0T * w_T_ - S_;
+    const T n = d.norm();
+    if (!(n > tiny())) return std::numeric_limits<T>::quiet_NaN();
+    lanes::V3<T, T> e = lanes::V3<T, T>::all(Vec3<T>(d / n)), xs, ys;
+    sew.axes(e, xs, ys);
+    const Vec3<T> u = E(q) - S_;
+    return std::atan2(u.x() * ys.x.v + u.y() * ys.y.v + u.z() * ys.z.v,
+                      u.x() * xs.x.v + u.y() * xs.y.v + u.z() * xs.z.v);
+  }
+
+ private:
+  static T tiny() { return T(1e-12); }
+  /// The point of line a nearest line b; o_a where they are parallel.
+  static Vec3<T> nearest_on(const Vec3<T>& o_a, const Vec3<T>& h_a, const Vec3<T>& o_b,
+                            const Vec3<T>& h_b) {
+    const T c = h_a.dot(h_b), den = T(1) - c * c;
+    if (den < T(1e-12)) return o_a;
+    const Vec3<T> d = o_b - o_a;
+    return o_a + (d.dot(h_a) - c * d.dot(h_b)) / den * h_a;
+  }
+  Vec3<T> S_, w_T_;
+  Eigen::Matrix<T, 3, 3> H_;
+  Eigen::Matrix<T, 3, 4> P_;
+};
+
+/// Which end joint is held and how a pose maps to the held arm's: joint 6 (q7): R_06 =
+/// R_0T (R(h7, theta) R_7T)^T, p_06 = p_0T - R_06 R(h7, theta) p_7T; joint 0 (q1): R_1T =
+/// R(h1, theta)^T R_0T, p_1T = R(h1, theta)^T (p_0T - p_01). reversed: the held arm is
+/// solved from its tool (base and tool swapped, its joints in reverse order).
+template <typename T> struct EndLock {
+  int joint = 6;
+  bool reversed = false;
+  Vec3<T> h = Vec3<T>::UnitZ();
+  Vec3<T> p = Vec3<T>::Zero();  // p_7T (joint 6) or p_01 (joint 0)
+  Mat3<T> R_7T = Mat3<T>::Identity();
+
+  void pose6(const Mat3<T>& R, const Vec3<T>& p_0T, T theta, Mat3<T>& R6, Vec3<T>& p6) const {
+    const Mat3<T> A = rot<T>(h, theta);
+    if (joint == 6) {
+      R6 = R * (A * R_7T).transpose();
+      p6 = p_0T - R6 * (A * p);
+    } else {
+      R6 = A.transpose() * R;
+      p6 = A.transpose() * (p_0T - p);
+    }
+    if (reversed) {
+      R6.transposeInPlace();
+      p6 = -(R6 * p6);
+    }
+  }
+};
+
+struct SewSearchOptions {
+  int samples = 128;        // of theta round the circle
+  int dip_steps = 32;       // golden sections for a dip: to 0.618^32 = 2e-7 of its interval
+  int end_coarse = 12;      // bisections for a track's end: to 2^-12 of a sample step, and
+  int end_steps = 45;       // to 2^-45 where e is within `dip` of zero there
+  int end_samples = 16;     // the resampling up to an end
+  int illinois_steps = 60;
+  double dip = 0.5;         // rad: minima of |e| below this are searched
+  double psi_tol = 1e-12;   // rad: |e| of a root (beside a fold theta's last ulp moves e 1e-13)
+  double iter_tol = 1e-15;  // rad: the Illinois target
+  double unresolved = 1e-6;  // rad: |e| of a collapsed bracket, polished on the 7R arm
+  double island = 0.05;     // a local minimum of a row's miss below this is searched
+  int island_steps = 40;    // golden sections for an island: to 0.618^40 = 4e-9 of 2 steps
+  double narrow = 1e-13;    // rad: a sign change narrower than this with e stepping by more
+                            // than pi/2 is a jump (e wrapping through pi, or E crossing SW)
+  double same_tol = 1e-7;   // rad: roots this close are one
+  int polish_steps = 4;     // Newton steps on a near-family arm
+  double polish_dq = 1e-6;  // rad: psi's gradient by central differences
+  double polish_tol = 1e-12;  // of the arm's size (m) and rad: a polished root's pose
+};
+
+/// ik(R, p, psi) of a 7R arm by the search over an end joint. Solver: the held arm's family
+/// solver (lanes::solve_pose drives it); kin: the 7R arm itself (FK, the SEW points and, if
+/// near, the polish).
+template <typename Solver, typename T> class SewSearch {
+ public:
+  static constexpr int M = Solver::max_solutions, rows = 16;
+  static constexpr int max_samples = 128, cap = 512;  // samples at most; the work lists
+  using Q7 = Eigen::Matrix<T, 7, 1>;
+
+  SewSearch(Solver solver, const EndLock<T>& lock, const Kinematics<T, 7>& kin,
+            const Sew<T>& sew, bool near, SewSearchOptions options = {})
+      : solver_(std::move(solver)), lock_(lock), kin_(kin), points_(kin), sew_(sew.normalised()),
+        near_(near), o_(options), size_(arm_size(kin)) {
+    o_.samples = std::max(4, std::min(o_.samples, max_samples));
+  }
+
+  const SewPoints<T>& points() const { return points_; }
+
+  /// psi of q (7,) (its own FK's pose).
+  T sew_angle(const T* q) const {
+    const Pose<T> X = fwdkin(kin_, Q7(Eigen::Map<const Q7>(q)));
+    return points_.psi(q, X.R, X.p, sew_);
+  }
+
+  /// Every solution found of one pose R (row-major 3x3), p for the angle psi: Q (16, 7)
+  /// row-major, is_ls (16,): the solutions sorted by the held joint, then NaN rows, flagged.
+  void solve(const T* R_in, const T* p_in, T psi, T* Q_out, bool* is_ls) const {
+    const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+    std::fill(Q_out, Q_out + 7 * rows, nan);
+    std::fill(is_ls, is_ls + rows, true);
+    Job job{Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_in), Vec3<T>(p_in), psi};
+    if (!job.R.allFinite() || !job.p.allFinite() || !std::isfinite(psi)) return;
+    const int N = o_.samples;
+    const T h = T(2) * pi<T>() / T(N);
+    // 1. every branch at every sample (sample N is sample 0 a turn on)
+    std::array<std::array<T, max_samples + 1>, M> e{}, res{};  // res: how far a row misses the pose
+    std::array<T, max_samples + 1> th{};
+    {
+      std::array<T, 9 * max_samples> R6;
+      std::array<T, 3 * max_samples> p6;
+      for (int k = 0; k < N; ++k) {
+        th[k] = -pi<T>() + h * T(k);
+        Mat3<T> Rk;
+        Vec3<T> pk;
+        lock_.pose6(job.R, job.p, th[k], Rk, pk);
+        Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * k) = Rk;
+        Eigen::Map<Vec3<T>>(p6.data() + 3 * k) = pk;
+      }
+      th[N] = th[0] + T(2) * pi<T>();
+      std::array<T, 6 * M * max_samples> Q6;
+      std::array<bool, M * max_samples> ls;
+      lanes::solve_poses(solver_, N, R6.data(), p6.data(), -1, Q6.data(), ls.data());
+      for (int k = 0; k < N; ++k)
+        for (int b = 0; b < M; ++b) {
+          Q7 q;
+          const T* q6 = Q6.data() + 6 * (M * k + b);
+          const bool ok = assemble(q6, ls[M * k + b], th[k], q);
+          e[b][k] = ok ? err(job, q) : nan;
+          res[b][k] = ok ? T(0) : assemble(q6, false, th[k], q) ? residual(job, q) : inf;
+        }
+      for (int b = 0; b < M; ++b) e[b][N] = e[b][0], res[b][N] = res[b][0];
+    }
+    // A branch whose e equals another's at every sample (a wrist-flip pair: the flip leaves
+    // R_03, so E and psi; on a near arm within its gap from the family) shares its roots:
+    // searched once, both rows taken at each root.
+    std::array<int, M> twin;
+    for (int b = 0; b < M; ++b) {
+      twin[b] = -1;
+      for (int c = 0; c < b && twin[b] < 0; ++c) {
+        bool same = twin[c] < 0;
+        for (int k = 0; k < N && same; ++k)
+          same = std::isfinite(e[b][k]) == std::isfinite(e[c][k]) &&
+                 !(std::abs(e[b][k] - e[c][k]) > T(near_ ? 1e-5 : 1e-12));
+        if (same) twin[b] = c;
+      }
+    }
+    // 2, 3. brackets, dips and ends along each branch
+    Work w;
+    for (int b = 0; b < M; ++b)
+      if (twin[b] < 0) scan(job, b, th.data(), e[b].data(), N + 1, true, w);
+    // A branch can be born and die between two samples (an island of theta where it reaches
+    // the pose): there its least-squares row's miss has a local minimum between misses.
+    for (int b = 0; b < M; ++b) {
+      if (twin[b] >= 0) continue;
+      for (int k = 1; k <= N; ++k) {
+        const T r = res[b][k], rp = res[b][k - 1], rn = res[b][k == N ? 1 : k + 1];
+        if (r > T(0) && r < T(o_.island) && rp > T(0) && rn > T(0) && r <= rp && r <= rn)
+          island(job, b, th[k] - h, th[k] + h, w);
+      }
+    }
+    for (int i = 0; i < w.n_dips; ++i) dip(job, w.dips[i], w);
+    // 4. the roots, each with its twins' rows
+    std::array<Q7, cap> found;
+    int n_found = 0;
+    const auto take = [&](const Root& r) {
+      for (int b = 0; b < M && n_found < cap; ++b) {
+        if (b != r.b && twin[b] != r.b) continue;
+        Q7 q;
+        if (root_row(job, {b, r.theta, r.polish}, q)) found[n_found++] = q;
+      }
+    };
+    for (int i = 0; i < w.n_roots; ++i) take(w.roots[i]);
+    for (int i = 0; i < w.n_brackets; ++i) {
+      Root r;
+      if (illinois(job, w.brackets[i], r)) take(r);
+    }
+    // 5. merged, sorted by the held joint
+    std::array<int, cap> order;
+    for (int i = 0; i < n_found; ++i) order[i] = i;
+    const int j = lock_.joint;
+    std::sort(order.begin(), order.begin() + n_found, [&](int a, int b) {
+      return found[a][j] < found[b][j] || (found[a][j] == found[b][j] && a < b);
+    });
+    int n = 0;
+    for (int i = 0; i < n_found && n < rows; ++i) {
+      const Q7& q = found[order[i]];
+      bool same = false;
+      for (int k = 0; k < n && !same; ++k) same = gap(q, Eigen::Map<const Q7>(Q_out + 7 * k)) <= T(o_.same_tol);
+      if (same) continue;
+      Eigen::Map<Q7>(Q_out + 7 * n) = q;
+      is_ls[n++] = false;
+    }
+  }
+
+  /// n poses: R (n, 3, 3), p (n, 3), psi (n,) -> Q (n, 16, 7), is_ls (n, 16).
+  void solve(std::ptrdiff_t n, const T* R, const T* p, const T* psi, T* Q, bool* is_ls) const {
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      solve(R + 9 * i, p + 3 * i, psi[i], Q + 7 * rows * i, is_ls + rows * i);
+  }
+
+ private:
+  struct Job {
+    Mat3<T> R;
+    Vec3<T> p;
+    T psi;
+  };
+  struct Bracket { int b; T a, c, fa, fc; };
+  struct Dip { int b; T a, m, c, ea, em, ec; };
+  struct Root { int b; T theta; bool polish; };  // polish: theta alone cannot resolve it
+  struct Work {
+    std::array<Bracket, cap> brackets;
+    std::array<Dip, cap> dips;
+    std::array<Root, cap> roots;
+    int n_brackets = 0, n_dips = 0, n_roots = 0;
+    void bracket(const Bracket& x) { if (n_brackets < cap) brackets[n_brackets++] = x; }
+    void add_dip(const Dip& x) { if (n_dips < cap) dips[n_dips++] = x; }
+    void root(const Root& x) { if (n_roots < cap) roots[n_roots++] = x; }
+  };
+
+  static T wrap(T a) {
+    a = std::fmod(a + pi<T>(), T(2) * pi<T>());
+    return (a < T(0) ? a + T(2) * pi<T>() : a) - pi<T>();
+  }
+  static T gap(const Q7& a, const Q7& b) {
+    T g = 0;
+    for (int k = 0; k < 7; ++k) g = std::max(g, std::abs(wrap(a[k] - b[k])));
+    return g;
+  }
+
+  /// The 7R joint vector of a held-arm row q6 at theta; false where it does not reach.
+  bool assemble(const T* q6, bool ls, T theta, Q7& q) const {
+    if (ls || !std::isfinite(q6[0])) return false;
+    int k = 0;
+    for (int i = 0; i < 7; ++i)
+      q[i] = i == lock_.joint ? wrap(theta) : q6[lock_.reversed ? 5 - k++ : k++];
+    return true;
+  }
+
+  /// How far q misses the pose: position over the arm's size plus the largest entry of the
+  /// rotation error.
+  T residual(const Job& job, const Q7& q) const {
+    const Pose<T> X = fwdkin(kin_, q);
+    return (X.p - job.p).norm() / size_ + (X.R - job.R).cwiseAbs().maxCoeff();
+  }
+
+  T err(const Job& job, const Q7& q) const {
+    return wrap(points_.psi(q.data(), job.R, job.p, sew_) - job.psi);
+  }
+
+  /// Branch b of the held arm at theta: its 6 angles and least-squares flag.
+  void row6(const Job& job, int b, T theta, T* q6, bool& ls) const {
+    Mat3<T> R6;
+    Vec3<T> p6;
+    lock_.pose6(job.R, job.p, theta, R6, p6);
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> Rr = R6;
+    lanes::solve_pose(solver_, Rr.data(), p6.data(), b, q6, &ls);
+  }
+
+  /// Branch b at theta and its e (NaN where it does not reach the pose).
+  T at(const Job& job, int b, T theta, Q7& q) const {
+    T q6[6];
+    bool ls;
+    row6(job, b, theta, q6, ls);
+    return assemble(q6, ls, theta, q) ? err(job, q) : std::numeric_limits<T>::quiet_NaN();
+  }
+  T at(const Job& job, int b, T theta) const {
+    Q7 q;
+    return at(job, b, theta, q);
+  }
+
+  /// Brackets and dips of one branch's track th[0..J), e[0..J) (NaN: off the pose's reach);
+  /// with ends, the track's ends between samples too (followed by end()).
+  void scan(const Job& job, int b, const T* th, const T* e, int J, bool ends, Work& w) const {
+    const auto fin = [&](int j) { return j >= 0 && j < J && std::isfinite(e[j]); };
+    for (int j = 0; j + 1 < J; ++j)
+      if (fin(j) && fin(j + 1) && e[j] * e[j + 1] <= T(0)) crossing(job, b, th[j], th[j + 1], e[j], e[j + 1], w);
+    for (int j = 0; j < J; ++j) {
+      if (!fin(j) || !(std::abs(e[j]) < T(o_.dip))) continue;
+      const bool prv = fin(j - 1), nxt = fin(j + 1);
+      if (!prv && !nxt) continue;
+      if (prv && !(e[j] * e[j - 1] > T(0) && std::abs(e[j]) <= std::abs(e[j - 1]))) continue;
+      if (nxt && !(e[j] * e[j + 1] > T(0) && std::abs(e[j]) <= std::abs(e[j + 1]))) continue;
+      const int jp = prv ? j - 1 : j, jn = nxt ? j + 1 : j;
+      w.add_dip({b, th[jp], th[j], th[jn], e[jp], e[j], e[jn]});
+    }
+    if (!ends) return;
+    for (int j = 0; j < J; ++j) {
+      if (!fin(j)) continue;
+      if (j + 1 < J && !fin(j + 1)) end(job, b, th[j], th[j + 1] - th[j], e[j], w);
+      if (j > 0 && !fin(j - 1)) end(job, b, th[j], th[j - 1] - th[j], e[j], w);
+    }
+  }
+
+  /// A sign change of e between a and c: a root's bracket where e steps by less than pi/2,
+  /// else (psi turns fast where E nears the line SW, and e also changes sign where it wraps
+  /// through pi) halved until each part does, or is too narrow to hold anything but a jump.
+  void crossing(const Job& job, int b, T a, T c, T ea, T ec, Work& w) const {
+    struct Part { T a, c, ea, ec; };
+    std::array<Part, 48> stack;
+    int n = 0;
+    stack[n++] = {a, c, ea, ec};
+    while (n > 0) {
+      const Part x = stack[--n];
+      if (std::abs(x.ea - x.ec) <= pi<T>() / T(2)) {
+        w.bracket({b, x.a, x.c, x.ea, x.ec});
+        continue;
+      }
+      const T m = T(0.5) * (x.a + x.c);
+      if (!(std::abs(x.c - x.a) > T(o_.narrow)) || n + 2 > int(stack.size())) continue;
+      const T em = at(job, b, m);
+      if (!std::isfinite(em)) continue;
+      if (x.ea * em <= T(0)) stack[n++] = {x.a, m, x.ea, em};
+      if (em * x.ec <= T(0)) stack[n++] = {m, x.c, em, x.ec};
+    }
+  }
+
+  /// An island of branch b between a and c (neither reaches the pose): golden sections on
+  /// the least-squares row's miss until a point reaches it, then the island's two ends
+  /// followed from there (end(): bisection, resampling, scan).
+  void island(const Job& job, int b, T a, T c, Work& w) const {
+    const T g = T(0.6180339887498949);
+    T lo = a, hi = c, found = std::numeric_limits<T>::quiet_NaN(), e_found = found;
+    const auto f = [&](T x) {
+      T q6[6];
+      bool ls;
+      row6(job, b, x, q6, ls);
+      Q7 q;
+      if (assemble(q6, ls, x, q)) {
+        found = x, e_found = err(job, q);
+        return T(0);
+      }
+      return assemble(q6, false, x, q) ? residual(job, q) : std::numeric_limits<T>::infinity();
+    };
+    T x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+    for (int r = 0; r < o_.island_steps && !std::isfinite(found); ++r) {
+      if (f1 < f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
+      }
+    }
+    if (!std::isfinite(found) || !std::isfinite(e_found)) return;
+    end(job, b, found, c - found, e_found, w);
+    end(job, b, found, a - found, e_found, w);
+  }
+
+  /// The least s e over [a, c] (s the sign of e at the end nearer zero) by golden sections
+  /// from m. A touch is a root; a dip through zero two brackets.
+  void dip(const Job& job, const Dip& d, Work& w) const {
+    const T s = std::abs(d.ea) < std::abs(d.ec) ? (d.ea < 0 ? T(-1) : T(1)) : (d.ec < 0 ? T(-1) : T(1));
+    const T g = T(0.6180339887498949);
+    const auto f = [&](T x) {
+      const T e = at(job, d.b, x);
+      return std::isfinite(e) ? s * e : std::numeric_limits<T>::infinity();
+    };
+    T lo = d.a, hi = d.c, x_best = d.m, f_best = s * d.em;
+    T x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+    for (int r = 0; r < o_.dip_steps; ++r) {
+      if (f1 < f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
+      }
+    }
+    for (const auto& [x, fx] : {std::pair<T, T>{x1, f1}, std::pair<T, T>{x2, f2}})
+      if (fx < f_best) f_best = fx, x_best = x;
+    if (std::abs(f_best) <= T(o_.psi_tol)) {
+      w.root({d.b, x_best, false});
+    } else if (f_best < -T(o_.psi_tol)) {
+      w.bracket({d.b, d.a, x_best, d.ea, s * f_best});
+      w.bracket({d.b, x_best, d.c, s * f_best, d.ec});
+    }
+  }
+
+  /// Where the branch from (start, e0) ends within step, by bisection (end_coarse steps, and
+  /// to end_steps where e is within `dip` of zero there, so a root may lie next to the end);
+  /// then the track from start to there resampled (end_samples + 1 points graded as
+  /// (1 - u)^2 towards the end) and scanned.
+  void end(const Job& job, int b, T start, T step, T e0, Work& w) const {
+    T lo = start, hi = start + step, e_lo = e0;
+    for (int r = 0; r < o_.end_steps; ++r) {
+      if (r == o_.end_coarse && !(std::abs(e_lo) < T(o_.dip))) break;
+      const T mid = T(0.5) * (lo + hi), e = at(job, b, mid);
+      if (std::isfinite(e)) {
+        lo = mid, e_lo = e;
+      } else {
+        hi = mid;
+      }
+    }
+    if (lo == start) return;
+    const int J = o_.end_samples + 1;
+    std::array<T, 64> th, e;
+    for (int j = 0; j < J; ++j) {
+      const T u = T(1) - (T(1) - T(j) / T(J - 1)) * (T(1) - T(j) / T(J - 1));
+      const int k = step > 0 ? j : J - 1 - j;  // in increasing theta
+      th[k] = start + (lo - start) * u;
+      e[k] = j == 0 ? e0 : j == J - 1 ? e_lo : at(job, b, th[k]);
+    }
+    scan(job, b, th.data(), e.data(), J, false, w);
+  }
+
+  /// A root of e in a bracket (fa fc <= 0) by the Illinois method.
+  bool illinois(const Job& job, const Bracket& br, Root& out) const {
+    T a = br.a, c = br.c, fa = br.fa, fc = br.fc, ea = br.fa;
+    const T tol = T(o_.iter_tol);
+    for (int it = 0; it < o_.illinois_steps; ++it) {
+      if (!(std::abs(ea) > tol) || !(std::abs(fc) > tol) || !(std::abs(c - a) > T(1e-15))) break;
+      const T den = fc - fa;
+      T x = den != T(0) ? c - fc * (c - a) / den : T(0.5) * (a + c);
+      if (!((x - a) * (x - c) < T(0))) x = T(0.5) * (a + c);
+      const T fx = at(job, br.b, x);
+      if (!std::isfinite(fx)) return false;  // the track reached no solution
+      if (fx * fc < T(0)) {
+        a = c, fa = fc, ea = fc;
+      } else {
+        fa = T(0.5) * fa;  // Illinois: the kept end's value halved
+      }
+      c = x, fc = fx;
+    }
+    const bool use_c = std::abs(fc) <= std::abs(ea);
+    const T f = use_c ? fc : ea;
+    // Next to a fold e moves as the square root of theta's distance to it, and the last ulp
+    // of theta can move it by more than psi_tol: such a root, its bracket collapsed, is
+    // polished on the 7R arm (where the 7R arm is not singular, Newton resolves it).
+    const bool collapsed = !(std::abs(c - a) > T(4) * std::numeric_limits<T>::epsilon() * (T(1) + std::abs(c)));
+    if (std::abs(f) <= T(o_.psi_tol)) {
+      out = {br.b, use_c ? c : a, false};
+      return true;
+    }
+    if (collapsed && std::abs(f) <= T(o_.unresolved)) {
+      out = {br.b, use_c ? c : a, true};
+      return true;
+    }
+    return false;
+  }
+
+  /// The solution of a root: its row (|e| within psi_tol: a twin's too), polished on the 7R
+  /// arm where the held arm is nominal.
+  bool root_row(const Job& job, const Root& r, Q7& q) const {
+    const T e = at(job, r.b, r.theta, q);
+    return near_ || r.polish ? std::isfinite(e) && polish(job, q) : std::abs(e) <= T(o_.psi_tol);
+  }
+
+  /// Newton on the 7R arm from q: the tool point, the rotation vector of R R(q)^T and psi.
+  bool polish(const Job& job, Q7& q) const {
+    using M7 = Eigen::Matrix<T, 7, 7>;
+    const T dq = T(o_.polish_dq);
+    for (int it = 0; it < o_.polish_steps; ++it) {
+      const Pose<T> X = fwdkin(kin_, q);
+      const Mat3<T> D = job.R * X.R.transpose();
+      Q7 rhs;
+      rhs.template head<3>() = job.p - X.p;
+      rhs.template segment<3>(3) = T(0.5) * Vec3<T>(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+      rhs[6] = -wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi);
+      M7 A;
+      jacobian(q, A);
+      for (int k = 0; k < 7; ++k) {
+        Q7 qp = q, qm = q;
+        qp[k] += dq, qm[k] -= dq;
+        const Pose<T> Xp = fwdkin(kin_, qp), Xm = fwdkin(kin_, qm);
+        A(6, k) = wrap(points_.psi(qp.data(), Xp.R, Xp.p, sew_) - points_.psi(qm.data(), Xm.R, Xm.p, sew_)) / (T(2) * dq);
+      }
+      q += Eigen::PartialPivLU<M7>(A).solve(rhs);
+      if (!q.allFinite()) return false;
+    }
+    for (int k = 0; k < 7; ++k) q[k] = wrap(q[k]);
+    const Pose<T> X = fwdkin(kin_, q);
+    return (X.p - job.p).norm() <= T(o_.polish_tol) * size_ &&
+           (X.R - job.R).cwiseAbs().maxCoeff() <= T(o_.polish_tol) &&
+           std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.psi_tol);
+  }
+
+  /// The geometric Jacobian's 6 rows (tool point velocity, angular velocity) into A's top.
+  void jacobian(const Q7& q, Eigen::Matrix<T, 7, 7>& A) const {
+    Mat3<T> R = Mat3<T>::Identity();
+    Vec3<T> o = kin_.P.col(0);
+    std::array<Vec3<T>, 7> h, p;
+    for (int i = 0; i < 7; ++i) {
+      h[i] = R * kin_.H.col(i), p[i] = o;
+      R = R * rot<T>(Vec3<T>(kin_.H.col(i)), q[i]);
+      o = o + R * kin_.P.col(i + 1);
+    }
+    for (int i = 0; i < 7; ++i) {
+      A.template block<3, 1>(0, i) = h[i].cross(o - p[i]);
+      A.template block<3, 1>(3, i) = h[i];
+    }
+  }
+
+  Solver solver_;
+  EndLock<T> lock_;
+  Kinematics<T, 7> kin_;
+  SewPoints<T> points_;
+  Sew<T> sew_;
+  bool near_;
+  SewSearchOptions o_;
+  T size_;
+};
+
+/// The 6R arm left by holding q[joint] (0 or 6) of kin at zero, and the lock that maps a
+/// pose to the pose that arm must reach.
+template <typename T>
+Kinematics<T, 6> held_arm(const Kinematics<T, 7>& kin, int joint, EndLock<T>& lock) {
+  Kinematics<T, 6> k;
+  lock.joint = joint;
+  if (joint == 6) {  // joints 1..6 up to joint 7's origin
+    k.H = kin.H.template leftCols<6>(), k.P = kin.P.template leftCols<7>();
+    lock.h = kin.H.col(6), lock.p = kin.P.col(7), lock.R_7T = kin.R_6T;
+  } else if (joint == 0) {  // joints 2..7 from joint 1's origin
+    k.H = kin.H.template rightCols<6>(), k.P = kin.P.template rightCols<7>(), k.R_6T = kin.R_6T;
+    lock.h = kin.H.col(0), lock.p = kin.P.col(0);
+  } else {
+    throw std::invalid_argument("the search holds joint 0 or 6");
+  }
+  return k;
+}
+
+/// A 6R chain seen from its tool (base and tool swapped, joints in reverse order, axes
+/// negated so the angles keep their signs): its FK at q reversed is the inverse of kin's.
+template <typename T> Kinematics<T, 6> reversed_chain(const Kinematics<T, 6>& kin) {
+  Eigen::Matrix<T, 3, 6> O;  // joint origins at q = 0
+  O.col(0) = kin.P.col(0);
+  for (int i = 1; i < 6; ++i) O.col(i) = O.col(i - 1) + kin.P.col(i);
+  const Vec3<T> p_T = O.col(5) + kin.P.col(6);
+  const Mat3<T> Rt = kin.R_6T.transpose();
+  Kinematics<T, 6> r;
+  Eigen::Matrix<T, 3, 6> Or;
+  for (int i = 0; i < 6; ++i) Or.col(i) = Rt * (O.col(5 - i) - p_T), r.H.col(i) = -(Rt * kin.H.col(5 - i));
+  r.P.col(0) = Or.col(0);
+  for (int i = 1; i < 6; ++i) r.P.col(i) = Or.col(i) - Or.col(i - 1);
+  r.P.col(6) = -(Rt * p_T) - Or.col(5);
+  r.R_6T = Rt;
+  return r;
+}
+
+/// The search of an arm whose held arm (q[joint] held) Family solves exactly, from its base
+/// or its tool. Throws std::invalid_argument where it does neither. (A near-family held
+/// arm, nominal then polished, is what geoik.Robot builds from Python.)
+template <typename Family, typename T>
+SewSearch<typename Family::template Solver<T>, T> make_sew_search(
+    const Kinematics<T, 7>& kin, int joint, const Sew<T>& sew, SewSearchOptions options = {}) {
+  EndLock<T> lock;
+  const Kinematics<T, 6> k = held_arm(kin, joint, lock);
+  try {
+    return {Family::solver(k), lock, kin, sew, false, options};
+  } catch (const std::invalid_argument&) {
+    lock.reversed = true;
+    return {Family::solver(reversed_chain(k)), lock, kin, sew, false, options};
+  }
+}
+
+}  // namespace geoik
+
+#include "geoik/detail/warnings_pop.hpp"
