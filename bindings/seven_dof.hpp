@@ -5,7 +5,7 @@
 
 #include <geoik/families/srs.hpp>
 
-#include "sew_from.hpp"
+#include "seven_args.hpp"
 
 namespace {
 
@@ -66,16 +66,7 @@ struct SRSIK {
   /// distance (n,), psi (n,)).
   py::tuple closest(const Array& R, const Array& p, const Array& seed, const Array& limits,
                     const Array& weights, const std::string& metric) const {
-    require_shape(R, {-1, 3, 3}, "R");
-    const py::ssize_t n = R.shape(0);
-    require_shape(p, {n, 3}, "p");
-    require_shape(seed, {n, 7}, "seed");
-    require_shape(limits, {7, 2}, "limits");
-    require_shape(weights, {7}, "weights");
-    const int m = metric == "l2" ? 0 : metric == "l1" ? 1 : metric == "linf" ? 2 : -1;
-    if (m < 0) throw py::value_error("_core: metric must be 'l2', 'l1' or 'linf'");
-    const Eigen::Matrix<double, 7, 2> lim = Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data());
-    const Eigen::Matrix<double, 7, 1> w(weights.data());
+    const auto [n, lim, w, m] = geoik_bindings::closest_args(R, p, seed, limits, weights, metric);
     Array q({n, py::ssize_t(7)}), dist(n), psi(n);
     py::array_t<bool> is_ls(n);
     py::array_t<int> branch(n);

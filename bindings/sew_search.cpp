@@ -14,7 +14,7 @@
 #include <geoik/families/sew_search.hpp>
 
 #include "arrays.hpp"
-#include "sew_from.hpp"
+#include "seven_args.hpp"
 
 namespace py = pybind11;
 using namespace geoik;
@@ -35,6 +35,9 @@ struct Search {
   virtual void solve(std::ptrdiff_t n, const double* R, const double* p, const double* psi,
                      double* Q, bool* is_ls) const = 0;
   virtual double sew_angle(const double* q) const = 0;
+  virtual void closest(const double* R, const double* p, const Q7& seed, const Eigen::Matrix<double, 7, 2>& limits,
+                       const Q7& w, JointMetric metric, double* q, int& branch, double& distance,
+                       double& theta) const = 0;
 };
 
 template <typename F> struct SearchOf final : Search {
@@ -48,6 +51,14 @@ template <typename F> struct SearchOf final : Search {
     search.solve(n, R, p, psi, Q, is_ls);
   }
   double sew_angle(const double* q) const override { return search.sew_angle(q); }
+  void closest(const double* R, const double* p, const Q7& seed, const Eigen::Matrix<double, 7, 2>& limits,
+               const Q7& w, JointMetric metric, double* q, int& branch, double& distance,
+               double& theta) const override {
+    const auto c = search.closest(R, p, seed, limits, w, metric);
+    Eigen::Map<Q7> out(q);
+    out = c.q;
+    branch = c.branch, distance = c.distance, theta = c.theta;
+  }
 };
 
 struct PySearch {
@@ -81,6 +92,27 @@ struct PySearch {
     for (py::ssize_t i = 0; i < q.shape(0); ++i) out.mutable_data()[i] = s->sew_angle(q.data() + 7 * i);
     return out;
   }
+
+  /// ik_closest over the held joint for n poses: R (n, 3, 3), p (n, 3), seed (n, 7), limits
+  /// (7, 2), weights (7,), metric "l2", "l1" or "linf" -> (q (n, 7), branch (n,), distance
+  /// (n,), theta (n,)).
+  py::tuple closest(const Array& R, const Array& p, const Array& seed, const Array& limits,
+                    const Array& weights, const std::string& metric) const {
+    const auto a = geoik_bindings::closest_args(R, p, seed, limits, weights, metric);
+    const py::ssize_t n = a.n;
+    const JointMetric m = a.metric == 0 ? JointMetric::l2 : a.metric == 1 ? JointMetric::l1 : JointMetric::linf;
+    Array q({n, py::ssize_t(7)}), dist(n), theta(n);
+    py::array_t<int> branch(n);
+    const double *R_in = R.data(), *p_in = p.data(), *s_in = seed.data();
+    double *q_out = q.mutable_data(), *d_out = dist.mutable_data(), *t_out = theta.mutable_data();
+    int* b_out = branch.mutable_data();
+    {
+      py::gil_scoped_release release;
+      for (py::ssize_t i = 0; i < n; ++i)
+        s->closest(R_in + 9 * i, p_in + 3 * i, Q7(s_in + 7 * i), a.limits, a.weights, m, q_out + 7 * i, b_out[i], d_out[i], t_out[i]);
+    }
+    return py::make_tuple(q, branch, dist, theta);
+  }
 };
 
 /// The SEW angle of any 7R arm (SewPoints), for the arms the search does not take.
@@ -112,7 +144,9 @@ PYBIND11_MODULE(_sew_search, m) {
   m.doc() = "geoik's psi search for 7R arms that are not SRS (use geoik.Robot, which validates inputs).";
   py::class_<PySearch>(m, "SewSearch")
       .def("ik", &PySearch::ik, py::arg("R"), py::arg("p"), py::arg("psi"), py::arg("threads") = 1)
-      .def("sew_angle", &PySearch::sew_angle, py::arg("q"));
+      .def("sew_angle", &PySearch::sew_angle, py::arg("q"))
+      .def("closest", &PySearch::closest, py::arg("R"), py::arg("p"), py::arg("seed"), py::arg("limits"),
+           py::arg("weights"), py::arg("metric"));
   // sew_search(family, H6, P6, R6: the held arm in its family's form; joint, reversed, h, p,
   // R_7T: the lock; H, P, R_7T: the 7R arm; sew, r, t; near; samples)
   m.def("sew_search", [](const std::string& family, const Array& H6, const Array& P6,

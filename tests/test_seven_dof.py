@@ -407,6 +407,32 @@ def test_psi_search_counts_agree_with_a_dense_sampling():
     assert compared >= 10
 
 
+def test_ik_closest_of_a_search_arm_is_nearest_against_a_dense_sweep_of_q7():
+    """The Panda's ik_closest (sew_search.hpp's closest over q7 within its limits) against
+    every exact row at 20001 values of q7: never farther than the sweep's best."""
+    robot = geoik.robot("franka_panda")
+    rng = np.random.default_rng(34)
+    q = sample_q(robot, 6, rng)
+    R, p = robot.fk(q)
+    seed = np.clip(q + rng.normal(scale=0.4, size=q.shape), robot.limits[:, 0], robot.limits[:, 1])
+    best = robot.ik_closest(R, p, q_seed=seed)
+    assert best.locked_joint == 6
+    lo, hi = robot.limits[6]
+    values = np.linspace(lo, hi, 20001)
+    for i in range(6):
+        Q, ok = robot.end_lock.solve(np.broadcast_to(R[i], (len(values), 3, 3)),
+                                     np.broadcast_to(p[i], (len(values), 3)), values)
+        _, d = lim.nearest_distance(Q, seed[i], robot.limits)
+        d = np.where(~ok | np.isnan(d), np.inf, d)
+        assert best.distance[i] <= d.min() + 1e-12, (i, best.distance[i], d.min())
+        assert best.distance[i] >= d.min() - 1e-3  # the sweep's spacing bounds the gain
+        assert not best.is_ls[i]
+        assert np.all((best.q[i] >= robot.limits[:, 0] - 1e-11) & (best.q[i] <= robot.limits[:, 1] + 1e-11))
+        np.testing.assert_allclose(np.linalg.norm(best.q[i] - seed[i]), best.distance[i], atol=1e-12)
+        e_p, e_R = pose_errors(robot, best.q[i][None], R[i], p[i])
+        assert e_p.max() < 1e-12 and e_R.max() < 1e-12
+
+
 def test_psi_search_one_pose_alone_and_in_a_stack_give_the_same_bits():
     robot = geoik.robot("franka_panda")
     q = sample_q(robot, 6, np.random.default_rng(33))

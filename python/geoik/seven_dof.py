@@ -391,9 +391,12 @@ class SevenDofRobot:
         metric and weights as for the 6R ik_closest) computed, and the best 3 local minima
         refined by golden-section search on their branch within one sweep step either side;
         the nearest exact solution wins, least-squares ones only where there is no exact one.
-        Other 7R arms (in Python): the same over the angle of a lockable joint
-        (ik_closest(...).locked_joint) within its limits, sweep then REFINE_ROUNDS rounds of
-        REFINE_SAMPLES values about the CANDIDATES best, each round 1/8 as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
+        Other 7R arms: the same over the angle of a lockable joint (ik_closest(...).
+        locked_joint) within its limits: in C++ where it is an exact end lock (the Panda and
+        FR3: sew_search.hpp's closest, 72 samples, golden sections on the 3 best; a pose it
+        finds no exact solution for goes to the Python search), else in Python: sweep then
+        REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each round 1/8
+        as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
         solution fits the limits: q NaN, branch -1, distance inf."""
         weights = lim.check_weights(weights, 7)
         lim.check_metric(metric)
@@ -412,9 +415,19 @@ class SevenDofRobot:
             shape = lambda a, extra=(): a.reshape(leading + extra)
             return IKChoice7(shape(q, (7,)), shape(ls), shape(br.astype(int)), shape(dist), shape(psi), -1)
         joint = -1 if srs else self._lock_joint()
-        out = [self._closest_one(R[i], p[i], seeds[i], metric, weights, sew, joint)
-               for i in range(len(R))]
-        q, ls, br, dist, val = (np.array(x) for x in zip(*out))
+        if self.psi_method == "search" and not self.end_lock.near:
+            # in C++ over the held joint; the poses it finds no exact solution for (beyond
+            # reach: least-squares rows) by the search below
+            w = np.ones(7) if weights is None else np.asarray(weights, dtype=float)
+            q, br, dist, val = self._psi_solver(sew).closest(R, p, seeds, self.limits, w, metric)
+            ls = ~np.isfinite(dist)
+            for i in np.flatnonzero(ls):
+                q[i], ls[i], br[i], dist[i], val[i] = self._closest_one(
+                    R[i], p[i], seeds[i], metric, weights, sew, joint)
+        else:
+            out = [self._closest_one(R[i], p[i], seeds[i], metric, weights, sew, joint)
+                   for i in range(len(R))]
+            q, ls, br, dist, val = (np.array(x) for x in zip(*out))
         shape = lambda a, extra=(): a.reshape(leading + extra)
         psi = val if srs else np.full_like(val, np.nan)
         if not srs:  # the answer's SEW angle (sew_search.hpp's points)

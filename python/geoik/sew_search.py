@@ -122,3 +122,10 @@ class PsiSearch:
 
     def sew_angle(self, q):
         return self._search.sew_angle(np.ascontiguousarray(q, dtype=float))
+
+    def closest(self, R, p, seeds, limits, weights, metric):
+        """ik_closest over the held joint (sew_search.hpp's closest; exact held arms):
+        (q (n, 7), branch (n,), distance (n,), held angle (n,)); distance inf where no exact
+        solution fits the limits."""
+        c = np.ascontiguousarray
+        return self._search.closest(c(R), c(p), c(seeds), c(limits), c(weights), metric)

@@ -1,7 +1,8 @@
 // The search for psi on a 7R arm that is not SRS (families/sew_search.hpp), on the Franka
 // Panda: every q within its limits recovered from its own SEW angle (all but a few next to
 // the held arm's folds), every row reproducing its pose and psi, one pose alone and in a
-// stack giving the same bits, NaN in giving NaN rows flagged, and no heap on the solve path.
+// stack giving the same bits, NaN in giving NaN rows flagged, the nearest solution to a seed
+// that reaches the pose the seed itself, and no heap on the solve paths.
 #include <geoik/families/sew_search.hpp>
 #include <geoik/families/spherical_two_intersecting.hpp>
 
@@ -41,7 +42,13 @@ void test_sew_search() {
   Eigen::internal::set_is_malloc_allowed(false);
   search.solve(n, R.data(), p.data(), psi.data(), Q.data(), reinterpret_cast<bool*>(ls.data()));
   search.solve(R.data() + 9 * 7, p.data() + 3 * 7, psi[7], one.data(), one_ls.data());
+  // The nearest solution to a seed that reaches the pose is the seed itself.
+  Eigen::Matrix<double, 7, 2> limits;
+  for (int j = 0; j < 7; ++j) limits(j, 0) = lo[j], limits(j, 1) = hi[j];
+  const auto near = search.closest(R.data() + 9, p.data() + 3, qs[1], limits, Q7::Ones(), JointMetric::l2);
   Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(near.distance <= 1e-9 && near.branch >= 0, "sew search closest: the seed's own q missed by %g",
+        near.distance);
   int missed = 0, differ = 0, shown = 0;
   double worst_pose = 0, worst_psi = 0;
   for (int i = 0; i < n; ++i) {

@@ -29,6 +29,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geoik/closest.hpp"
 #include "geoik/families/srs.hpp"
 #include "geoik/family.hpp"
 #include "geoik/kinematics.hpp"
@@ -180,20 +181,11 @@ template <typename Solver, typename T> class SewSearch {
     std::array<std::array<T, max_samples + 1>, M> e{}, res{};  // res: how far a row misses the pose
     std::array<T, max_samples + 1> th{};
     {
-      std::array<T, 9 * max_samples> R6;
-      std::array<T, 3 * max_samples> p6;
-      for (int k = 0; k < N; ++k) {
-        th[k] = -pi<T>() + h * T(k);
-        Mat3<T> Rk;
-        Vec3<T> pk;
-        lock_.pose6(job.R, job.p, th[k], Rk, pk);
-        Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * k) = Rk;
-        Eigen::Map<Vec3<T>>(p6.data() + 3 * k) = pk;
-      }
+      for (int k = 0; k < N; ++k) th[k] = -pi<T>() + h * T(k);
       th[N] = th[0] + T(2) * pi<T>();
       std::array<T, 6 * M * max_samples> Q6;
       std::array<bool, M * max_samples> ls;
-      lanes::solve_poses(solver_, N, R6.data(), p6.data(), -1, Q6.data(), ls.data());
+      rows6(job, th.data(), N, Q6.data(), ls.data());
       for (int k = 0; k < N; ++k)
         for (int b = 0; b < M; ++b) {
           Q7 q;
@@ -272,6 +264,92 @@ template <typename Solver, typename T> class SewSearch {
       solve(R + 9 * i, p + 3 * i, psi[i], Q + 7 * rows * i, is_ls + rows * i);
   }
 
+  /// ik_closest's answer: q shifted by 2 pi per joint into the limits nearest the seed,
+  /// branch of the held arm (-1: none fits), distance (inf: none) and the held joint's angle.
+  struct Choice {
+    Q7 q;
+    int branch;
+    T distance, theta;
+  };
+
+  /// The solution within the limits (rows [lower, upper]) nearest the seed over the whole
+  /// self-motion, searched over the held joint within its limits: K samples (one stack
+  /// solve), every exact row's distance (closest.hpp: each joint shifted into the limits
+  /// nearest the seed's), then the best `candidates` local minima of each branch refined by
+  /// golden sections within one sample step either side, and the sweep's own best kept
+  /// should a refinement do worse. Exact held arms only (not near: their rows would need
+  /// refining on the arm). No heap.
+  template <int K = 72>
+  Choice closest(const T* R_in, const T* p_in, const Q7& seed, const Eigen::Matrix<T, 7, 2>& limits,
+                 const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 48) const {
+    static_assert(K <= max_samples, "closest: at most max_samples samples");
+    const T inf = std::numeric_limits<T>::infinity();
+    Choice out{Q7::Constant(std::numeric_limits<T>::quiet_NaN()), -1, inf, std::numeric_limits<T>::quiet_NaN()};
+    const Job job{Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_in), Vec3<T>(p_in), T(0)};
+    if (!job.R.allFinite() || !job.p.allFinite() || !seed.allFinite()) return out;
+    const Q7 lower = limits.col(0), upper = limits.col(1);
+    const int j = lock_.joint;
+    const T lo = std::max(lower[j], -pi<T>()), hi = std::min(upper[j], pi<T>());
+    const bool cyclic = hi - lo >= T(2) * pi<T>() - T(1e-12);
+    const T step = (hi - lo) / T(cyclic ? K : K - 1);
+    const auto cost = [&](const Q7& q, Q7* shifted) {
+      Q7 s;
+      if (!nearest_shift<T, 7>(q, seed, lower, upper, s)) return inf;
+      if (shifted) *shifted = s;
+      return joint_distance<T, 7>(s - seed, metric, weights);
+    };
+    std::array<T, K> th;
+    for (int k = 0; k < K; ++k) th[k] = lo + step * T(k);
+    std::array<T, 6 * M * K> Q6;
+    std::array<bool, M * K> ls;
+    rows6(job, th.data(), K, Q6.data(), ls.data());
+    std::array<T, M * K> c;
+    int best = 0;
+    for (int k = 0; k < K; ++k)
+      for (int b = 0; b < M; ++b) {
+        Q7 q;
+        c[M * k + b] = assemble(Q6.data() + 6 * (M * k + b), ls[M * k + b], th[k], q) ? cost(q, nullptr) : inf;
+        if (c[M * k + b] < c[best]) best = M * k + b;
+      }
+    if (!(c[best] < inf)) return out;
+    const auto take = [&](int b, T x) {  // branch b at x, if nearer than the answer so far
+      Q7 q, shifted;
+      if (!std::isfinite(at(job, b, x, q))) return inf;  // the row does not reach the pose
+      const T d = cost(q, &shifted);
+      if (d < out.distance) out = {shifted, b, d, x};
+      return d;
+    };
+    take(best % M, th[best / M]);
+    // The local minima of each branch along the sweep (cyclic where the range is a turn).
+    std::array<int, M * K> minima;
+    int count = 0;
+    for (int k = 0; k < K; ++k)
+      for (int b = 0; b < M; ++b) {
+        const T here = c[M * k + b];
+        const int kp = k > 0 ? k - 1 : cyclic ? K - 1 : -1, kn = k + 1 < K ? k + 1 : cyclic ? 0 : -1;
+        if (here < inf && (kp < 0 || here <= c[M * kp + b]) && (kn < 0 || here <= c[M * kn + b]))
+          minima[count++] = M * k + b;
+      }
+    const int n = std::min(candidates, count);
+    std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
+                      [&](int u, int v) { return c[u] < c[v]; });
+    const T g = T(0.6180339887498949);
+    for (int i = 0; i < n; ++i) {
+      const int b = minima[i] % M;
+      T a = th[minima[i] / M] - step, z = th[minima[i] / M] + step;
+      if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
+      T x1 = z - g * (z - a), x2 = a + g * (z - a), f1 = take(b, x1), f2 = take(b, x2);
+      for (int it = 0; it < iterations; ++it) {
+        if (f1 <= f2) {
+          z = x2, x2 = x1, f2 = f1, x1 = z - g * (z - a), f1 = take(b, x1);
+        } else {
+          a = x1, x1 = x2, f1 = f2, x2 = a + g * (z - a), f2 = take(b, x2);
+        }
+      }
+    }
+    return out;
+  }
+
  private:
   struct Job {
     Mat3<T> R;
@@ -319,6 +397,20 @@ template <typename Solver, typename T> class SewSearch {
 
   T err(const Job& job, const Q7& q) const {
     return wrap(points_.psi(q.data(), job.R, job.p, sew_) - job.psi);
+  }
+
+  /// Every branch of the held arm at theta[0..K): Q6 (K, M, 6), ls (K, M), one stack solve.
+  void rows6(const Job& job, const T* theta, int K, T* Q6, bool* ls) const {
+    std::array<T, 9 * max_samples> R6;
+    std::array<T, 3 * max_samples> p6;
+    for (int k = 0; k < K; ++k) {
+      Mat3<T> Rk;
+      Vec3<T> pk;
+      lock_.pose6(job.R, job.p, theta[k], Rk, pk);
+      Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * k) = Rk;
+      Eigen::Map<Vec3<T>>(p6.data() + 3 * k) = pk;
+    }
+    lanes::solve_poses(solver_, K, R6.data(), p6.data(), -1, Q6, ls);
   }
 
   /// Branch b of the held arm at theta: its 6 angles and least-squares flag.
