@@ -343,7 +343,7 @@ def test_a_locked_arm_no_family_solves_is_a_general_6r():
             assert np.abs(wrapped(exact - q)).max(-1).min() < 1e-9
 
 
-# psi by a search over an end joint (sew_search.py) ---------------------------------------------
+# psi by a search over an end joint (sew_search.hpp) --------------------------------------------
 
 SEARCH_ARMS = ["franka_panda", "franka_fr3", "ufactory_xarm7"]  # the xArm 7: near, polished
 
@@ -368,10 +368,14 @@ def test_psi_search_recovers_each_q_from_its_own_sew_angle(name):
     e_p, e_R = pose_errors(robot, np.where(exact[..., None], sol.q, 0.0), R, p)
     assert e_p[exact].max() < 1e-12 * robot.size and e_R[exact].max() < 1e-12
     e_psi = wrapped(robot.sew_angle(sol.q[exact]) - np.repeat(psi, 16)[exact.ravel()])
-    assert np.abs(e_psi).max() < 1e-11  # measured 3.1e-12: psi is ill-conditioned where E nears SW
-    # rows sorted by the held joint's angle, none twice
+    # measured 1.3e-12 at most (psi is ill-conditioned where E nears the line SW)
+    assert np.abs(e_psi).max() < 1e-11
+    # rows sorted by the held joint's angle, none twice (the search merges within 1e-7 rad)
     held = np.where(exact, sol.q[..., 6], np.inf)
     assert np.all((held[:, 1:] >= held[:, :-1])[exact[:, 1:]])
+    i, j = np.triu_indices(16, 1)
+    both = exact[:, i] & exact[:, j]
+    assert np.abs(wrapped(sol.q[:, i] - sol.q[:, j])).max(-1)[both].min() > 1e-7
 
 
 def test_psi_search_counts_agree_with_a_dense_sampling():

@@ -23,12 +23,12 @@ import numpy as np
 
 from . import _core
 from . import _pose_input as pose_in
+from . import _sew_search
 from . import _validate as v
 from . import limits as lim
 from .families import Condition, Family, Fit, NEAR_GAP, EXACT_GAP, classify
 from .kinematics import Kinematics
 from .results import IKSolution, IKSolutions
-from . import _sew_search
 from .sew_search import EndLock, PsiSearch, SEARCH_FAMILIES
 
 TWO_PI = 2 * np.pi
@@ -233,10 +233,8 @@ class SevenDofRobot:
                 f"is neither: SRS's '{worst.what}' fails by {worst.gap:.3g} of its size. Use "
                 "locked={joint: angle}, or ik_closest, which searches a locked joint")
         if kind not in self._solvers:
-            r = np.array(DEFAULT_R[kind] if self.sew_r is None else self.sew_r, dtype=float)
-            t = np.array(DEFAULT_T if self.sew_t is None else self.sew_t, dtype=float)
             self._solvers[kind] = _core.srs_solver(self.kin.H, self.kin.P, self.kin.R_6T, kind,
-                                                   r, t, v.ROTATION_TOL)
+                                                   *self._sew_vectors(kind), v.ROTATION_TOL)
         return self._solvers[kind]
 
     def sew_angle(self, q, sew=None):
@@ -271,8 +269,8 @@ class SevenDofRobot:
         solution 4*b_elbow + 2*b_shoulder + b_wrist, every row filled for a pose within
         reach; beyond it, least-squares rows (the arm aimed at the wrist centre), flagged. A
         row that holds no solution is NaN, flagged. On an arm whose first or last joint held
-        leaves a 6R family (psi_method "search": Panda, FR3, Gen3, xArm 7), a search over that
-        joint (sew_search.py): q (..., 16, 7), the solutions found sorted by the held joint's
+        leaves a 6R family (psi_method "search": Panda, FR3, xArm 7), a search over that
+        joint (sew_search.hpp): q (..., 16, 7), the solutions found sorted by the held joint's
         angle, then NaN rows, flagged (no least-squares rows).
         locked: {j: angle}, joint j (0-based) held at angle (rad): the other six joints by
         the 6R family that solves them (Robot.ik's rows: (..., M, 7), M that family's

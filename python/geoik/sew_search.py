@@ -15,8 +15,8 @@ from .families import classify
 from .kinematics import Kinematics, rot_stack
 
 TWO_PI = 2 * np.pi
-SAMPLES = 128         # samples of the held angle round the circle (64 missed 0.7% of
-#                       generating q on the Panda, 128 0.3%)
+SAMPLES = 128         # samples of the held angle round the circle (on the Panda, before the
+#                       island search: 64 found 99.3% of generating q, 128 99.65%)
 ROWS = 16             # rows of ik(R, p, psi=...) on these arms (sew_search.hpp)
 NOMINAL_GAP = 1e-4    # of the arm's size: the most a near lock's nominal arm may be off
 # The held arms' families geoik._sew_search is built for (bindings/sew_search.cpp says why).
