@@ -51,7 +51,7 @@ template class SphericalTwoIntersectingSolver<float>;
 template class SphericalTwoIntersectingSolver<double>;
 template class SewPoints<float>;
 template class SewPoints<double>;
-template class SewSearch<SphericalTwoIntersectingSolver<float>, float>;  // double: test_sew_search.cpp
+// SewSearch: double only (its tolerances are double's), compiled by test_sew_search.cpp.
 template struct EndLock<float>;
 template struct EndLock<double>;
 template class NearFamilySolver<SphericalTwoIntersectingFamily, double>;

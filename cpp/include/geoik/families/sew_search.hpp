@@ -145,7 +145,7 @@ struct SewSearchOptions {
 
 /// ik(R, p, psi) of a 7R arm by the search over an end joint. Solver: the held arm's family
 /// solver (lanes::solve_pose drives it); kin: the 7R arm itself (FK, the SEW points and, if
-/// near, the polish).
+/// near, the polish). T = double: the tolerances (SewSearchOptions) are double's.
 template <typename Solver, typename T> class SewSearch {
  public:
   static constexpr int M = Solver::max_solutions, rows = 16;
