@@ -313,8 +313,11 @@ template <typename Solver, typename T> class SewSearch {
       }
     if (!(c[best] < inf)) return out;
     const auto take = [&](int b, T x) {  // branch b at x, if nearer than the answer so far
+      T q6[6];
+      bool ls;
+      row6(job, b, x, q6, ls);
       Q7 q, shifted;
-      if (!std::isfinite(at(job, b, x, q))) return inf;  // the row does not reach the pose
+      if (!assemble(q6, ls, x, q)) return inf;  // the row does not reach the pose
       const T d = cost(q, &shifted);
       if (d < out.distance) out = {shifted, b, d, x};
       return d;
