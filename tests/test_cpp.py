@@ -35,13 +35,15 @@ def installed(tmp_path_factory):
 
 def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
-    # -O1 -g1: the sanitizers need no more (line tables name the place of a report), and the
-    # build takes half as long as at RelWithDebInfo's -O2 -g (2 min 17 s against 4 min 27 s
-    # with three families here).
+    # -Og -g1: the sanitizers need no more (line tables name the place of a report). Measured
+    # here, the whole build and run: -Og 465 CPU-s to compile and 45 s to run, -O1 595 and
+    # 30 s (-O0: 259 s to compile with three families, 435 s to run; RelWithDebInfo's -O2 -g
+    # twice -O1's compile).
     run("cmake", "-S", ROOT, "-B", tmp_path, *generator, "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
-        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG",
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-Og -g1 -DNDEBUG",
         "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=OFF", "-DGEOIK_SANITIZE=ON")
-    run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2))
+    run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2),
+        "--target", "all", "geoik_test_instantiate")
     out = run("ctest", "--test-dir", tmp_path, "--output-on-failure")
     assert "100% tests passed" in out and "out of 3" in out  # all three programs
 

@@ -46,9 +46,12 @@ foreach(test ${GEOIK_TESTS})
 endforeach()
 
 # Explicit instantiation of every template for both scalars is a check of the compile alone (no
-# code of it runs), so it is built without the sanitizers and at -O0, as an object library of
-# the default build: 216 s of the sanitizer build's compile time when it was part of the tests.
-add_library(geoik_test_instantiate OBJECT instantiate.cpp)
+# code of it runs), so it is built without the sanitizers, and only checked: -fsyntax-only
+# instantiates every template and reports what a compile would, but generates no code (and
+# writes no object, which nothing links). Measured here: 47 CPU-s against 95 s at -O0 (and
+# 216 s when it was a sanitized test). With no object to find up to date, it would run at
+# every build: it is built when named (tests/test_cpp.py names it).
+add_library(geoik_test_instantiate OBJECT EXCLUDE_FROM_ALL instantiate.cpp)
 target_link_libraries(geoik_test_instantiate PRIVATE geoik::geoik)
-target_compile_options(geoik_test_instantiate PRIVATE ${GEOIK_ARCH_FLAGS} -O0 -Wall -Wextra
-                       -Wdouble-promotion -Werror)
+target_compile_options(geoik_test_instantiate PRIVATE ${GEOIK_ARCH_FLAGS} -fsyntax-only -Wall
+                       -Wextra -Wdouble-promotion -Werror)

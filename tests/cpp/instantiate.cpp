@@ -1,5 +1,5 @@
 // Explicit instantiation compiles every template for both scalars, used or not: a check of
-// the compile alone (tests/cpp/CMakeLists.txt builds it without the sanitizers, at -O0).
+// the compile alone (tests/cpp/CMakeLists.txt checks it without the sanitizers, -fsyntax-only).
 #include <geoik/geoik.hpp>
 #include <geoik/families/sew_search.hpp>
 #include <geoik/quartic.hpp>
