@@ -16,6 +16,7 @@
 #include <geoik/geoik.hpp>
 
 #include "arrays.hpp"
+#include "family_stacks.hpp"
 #include "fast_ik.hpp"
 #include <geoik/sp5.hpp>
 #include <geoik/sp6.hpp>
@@ -24,6 +25,10 @@ namespace py = pybind11;
 using namespace geoik;
 
 void bind_reach(py::module_& m);  // reach.cpp: geoik.reach's kernels
+
+namespace geoik {
+GEOIK_FAMILY_STACKS(GEOIK_DEFINE_STACK)  // family_stacks.hpp: reach.cpp uses these too
+}  // namespace geoik
 
 namespace {
 

@@ -16,6 +16,7 @@
 #include <geoik/geoik.hpp>
 
 #include "arrays.hpp"
+#include "family_stacks.hpp"
 
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
