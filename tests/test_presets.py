@@ -167,7 +167,9 @@ def test_a_preset_no_family_fits_is_a_general_6r():
 
 
 def test_evaluate_all_gives_a_row_per_preset():
-    res = evaluate.evaluate_all(n=50, seed=3)
+    # Timing 10 poses once: the rows are what is checked here (timed in full, the peers made
+    # this test 38 s, 23 of them ssik's calls).
+    res = evaluate.evaluate_all(n=50, seed=3, timed=10, runs=1)
     rows = {r["robot"]: r for r in res["rows"]}
     assert list(rows) == UR + URDF
     for name, r in rows.items():

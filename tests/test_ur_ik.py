@@ -44,12 +44,13 @@ def pose_distance(robot, Q, R, p):
 
 @pytest.mark.parametrize("name", ALL_ROBOTS)
 def test_agrees_with_reference(name):
-    # The round trip's poses, solution by solution (same branch order): all 10,000 on the
-    # UR5e, the first 1,000 on the others (the plain-Python reference takes 3 ms a pose; the
-    # C++ round trip above covers all 10,000 on every preset).
+    # The round trip's poses, solution by solution (same branch order): the first 3,000 on
+    # the UR5e, 1,000 on the others (the plain-Python reference takes 3 ms a pose: all 10,000
+    # on the UR5e made this the suite's slowest Python test; the round trip above covers all
+    # 10,000 on every preset).
     robot = geoik.robot(name)
     kin = reference_kin(robot)
-    n = N_ROUND_TRIP if name == "ur5e" else N_ROUND_TRIP // 10
+    n = 3 * N_ROUND_TRIP // 10 if name == "ur5e" else N_ROUND_TRIP // 10
     q = random_q(np.random.default_rng(1000 + ALL_ROBOTS.index(name)), n)
     R, p = robot.fk(q)
     Q, is_ls = robot.ik(R, p)

@@ -242,7 +242,7 @@ ALL_TIMED = 200      # poses timed one per call, per solver and arm
 ALL_RUNS = 3
 
 
-def _preset_row(name, n, seed):
+def _preset_row(name, n, seed, timed, runs):
     """One preset's row of evaluate_all."""
     info = preset_info(name)
     row = {"robot": name, "maker": info.maker, "kind": info.kind, "family": info.family,
@@ -272,26 +272,28 @@ def _preset_row(name, n, seed):
             r["exact_flagged_ls"] += b["exact_flagged_ls"]
             r["singular_nan"] += b["nan"]
             r["singular_wrong"] += b["wrong"]
-    R, p = robot.fk(q[:ALL_TIMED])
-    for t in timing(robot, found, R, p, single=ALL_TIMED, runs=ALL_RUNS)["rows"]:
+    R, p = robot.fk(q[:timed])
+    for t in timing(robot, found, R, p, single=timed, runs=runs)["rows"]:
         if t["mode"] == "single" and t["solver"] in row["solvers"]:
             row["solvers"][t["solver"]]["ns_per_pose"] = t["ns"]
     return row
 
 
-def evaluate_all(n=ALL_N, seed=0, progress=lambda stage, done, total: None):
+def evaluate_all(n=ALL_N, seed=0, progress=lambda stage, done, total: None, timed=ALL_TIMED,
+                 runs=ALL_RUNS):
     """Every preset, one row each (evaluate's measures, condensed): family and fit; per
     solver (geoik and each peer that solves the arm) the share of generating q recovered,
     the worst pose error of a solution claimed exact, wrong and NaN answers; on the arm's
     singular and beyond-reach sets (posesets.boundary_sets) exact solutions flagged
-    least-squares, NaN and wrong; Python time per pose, one pose per call. A preset no family
-    solves gets a row saying so. Returns the results dict."""
+    least-squares, NaN and wrong; Python time per pose, one pose per call (the first `timed`
+    poses, median of `runs` interleaved runs). A preset no family solves gets a row saying so.
+    Returns the results dict."""
     names = robots()
     t0 = time.perf_counter()
     rows = []
     for i, name in enumerate(names):
         progress(name, i, len(names))
-        rows.append(_preset_row(name, n, seed))
+        rows.append(_preset_row(name, n, seed, timed, runs))
     return {"robot": "all", "n": n, "seed": seed, "machine": machine(),
             "tolerances": {"success": SUCCESS_TOL, "valid": VALID_TOL, "exact": EXACT_TOL},
             "seconds": time.perf_counter() - t0, "rows": rows}
