@@ -13,11 +13,10 @@ N = 1000
 GRID = np.linspace(-np.pi, np.pi, 7201)  # 0.05 degree steps, for global optimality
 
 
-def rot_stack(k, thetas):
-    """R(k, theta) for many theta: (M, 3, 3)."""
-    K = ref.hat(k)
-    c, s = np.cos(thetas)[:, None, None], np.sin(thetas)[:, None, None]
-    return c * np.eye(3) + s * K + (1 - c) * np.outer(k, k)
+def rotated(k, thetas, p):
+    """R(k, theta) p for many theta: (M, 3), by Rodrigues' formula."""
+    c, s = np.cos(thetas)[:, None], np.sin(thetas)[:, None]
+    return c * p + s * np.cross(k, p) + (1 - c) * (k @ p) * k
 
 
 def agreement_tol(theta):
@@ -53,14 +52,14 @@ def test_sp1(regime):
         if regime == "exact":
             assert np.linalg.norm(ref.rot(k, theta) @ p1 - p2) < 1e-12, msg
         else:
-            assert_global_min(lambda t: np.linalg.norm(rot_stack(k, t) @ p1 - p2, axis=1),
+            assert_global_min(lambda t: np.linalg.norm(rotated(k, t, p1) - p2, axis=1),
                               theta, msg)
 
 
 # Subproblem 4 ---------------------------------------------------------------------------------
 
 def sp4_residual(h, p, k, d):
-    return lambda t: np.abs(rot_stack(k, t) @ p @ h - d)
+    return lambda t: np.abs(rotated(k, t, p) @ h - d)
 
 
 @pytest.mark.parametrize("regime", ["exact", "ls"])
@@ -72,7 +71,7 @@ def test_sp4(regime):
         theta0 = rng.uniform(-np.pi, np.pi)
         d = h @ ref.rot(k, theta0) @ p
         if regime == "ls":  # beyond the largest |h^T R p| on the circle
-            span = max(abs(t) for t in (rot_stack(k, GRID) @ p @ h))
+            span = np.abs(rotated(k, GRID, p) @ h).max()
             d = np.sign(d) * (span + rng.uniform(0.01, 1.0))
         theta, is_ls = geoik.sp4(h, p, k, d)
         theta_ref, is_ls_ref = ref.sp4(h, p, k, d)
@@ -105,7 +104,7 @@ def test_sp3(regime):
     for case in range(N):
         msg = f"seed 103 {regime} case {case}"
         p1, p2, k = rng.normal(size=3), rng.normal(size=3), random_unit(rng)
-        dist = np.linalg.norm(rot_stack(k, GRID) @ p1 - p2, axis=1)
+        dist = np.linalg.norm(rotated(k, GRID, p1) - p2, axis=1)
         if regime == "exact":
             d = np.linalg.norm(ref.rot(k, rng.uniform(-np.pi, np.pi)) @ p1 - p2)
         else:  # outside [min, max] of the distance over the circle
@@ -114,7 +113,7 @@ def test_sp3(regime):
         theta_ref, is_ls_ref = ref.sp3(p1, p2, k, d)
         assert is_ls == is_ls_ref == (regime == "ls"), msg
         assert np.all(np.abs(wrapped(theta - theta_ref)) < agreement_tol(theta)), msg
-        residual = lambda t: np.abs(np.linalg.norm(rot_stack(k, t) @ p1 - p2, axis=1) - d)
+        residual = lambda t: np.abs(np.linalg.norm(rotated(k, t, p1) - p2, axis=1) - d)
         if regime == "exact":
             assert np.all(residual(theta) < 1e-12 * (1 + d)), msg
         else:
@@ -158,8 +157,8 @@ def test_sp2(regime):
                 assert here <= there + 1e-13, f"{msg}: step ({dt1}, {dt2}) lowers {here}"
             # ... and globally, on a coarse grid
             g = np.linspace(-np.pi, np.pi, 181)
-            A = rot_stack(k1, g) @ p1_hat
-            B = rot_stack(k2, g) @ p2_hat
+            A = rotated(k1, g, p1_hat)
+            B = rotated(k2, g, p2_hat)
             grid_min = np.linalg.norm(A[:, None, :] - B[None, :, :], axis=2).min()
             assert here <= grid_min + 1e-12, f"{msg}: {here} > grid minimum {grid_min}"
 
