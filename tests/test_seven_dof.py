@@ -314,7 +314,8 @@ def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family):
 @pytest.mark.parametrize("name", ["franka_panda", "ufactory_xarm7"])
 def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint(name):
     """Seeded at the generating q, the answer is that q (the xArm 7's held arm is near its
-    family: each sample's rows are refined on it), its pose exact; psi its SEW angle."""
+    family: every row the search takes is polished on the arm), its pose exact; psi its SEW
+    angle."""
     robot = geoik.robot(name)
     q = sample_q(robot, 1, np.random.default_rng(19))[0]
     R, p = robot.fk(q)
@@ -323,6 +324,25 @@ def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint(name):
     assert c.distance < 1e-9 and np.abs(c.q - q).max() < 1e-9
     R_c, p_c = robot.fk(c.q)
     assert np.abs(p_c - p).max() < 1e-12 * robot.size and np.abs(R_c - R).max() < 1e-12
+
+
+@pytest.mark.parametrize("name,found", [("franka_panda", 100), ("franka_fr3", 100),
+                                        ("ufactory_xarm7", 99)])
+def test_ik_closest_seeded_on_the_self_motion_returns_the_seed(name, found):
+    """A seed that reaches the pose (the joints the arm is at) is its own nearest solution:
+    returned on 100 random q, exact. Before closest tried the seed's own q7, the Panda missed
+    12 of 300 (the seed's branch out of the limits or past a fold at the samples either side,
+    up to 4.9 rad away). The xArm 7 misses 1 of 300 (rng 8): there the nominal held arm's row
+    at the seed's q7 is least-squares, 8e-3 rad from the arm's own, beside a fold."""
+    robot = geoik.robot(name)
+    q = sample_q(robot, 100, np.random.default_rng(35))
+    R, p = robot.fk(q)
+    c = robot.ik_closest(R, p, q_seed=q)
+    back = joint_gap(c.q[:, None], q)[:, 0] < 1e-9
+    assert back.sum() >= found, np.flatnonzero(~back)
+    assert (c.distance[back] < 1e-9).all() and not c.is_ls.any()
+    e_p, e_R = pose_errors(robot, c.q[:, None], R, p)
+    assert e_p.max() <= 1e-12 * robot.size and e_R.max() <= 1e-12
 
 
 def test_a_locked_arm_no_family_solves_is_a_general_6r():
@@ -411,21 +431,24 @@ def test_psi_search_counts_agree_with_a_dense_sampling():
     assert compared >= 10
 
 
-def test_ik_closest_of_a_search_arm_is_nearest_against_a_dense_sweep_of_q7():
-    """The Panda's ik_closest (sew_search.hpp's closest over q7 within its limits) against
-    every exact row at 20001 values of q7: never farther than the sweep's best."""
-    robot = geoik.robot("franka_panda")
+@pytest.mark.parametrize("name,poses,values", [("franka_panda", 6, 20001),
+                                               ("ufactory_xarm7", 3, 5001)])
+def test_ik_closest_of_a_search_arm_is_nearest_against_a_dense_sweep_of_q7(name, poses, values):
+    """ik_closest (sew_search.hpp's closest over q7 within its limits) against every exact
+    row at `values` values of q7: never farther than the sweep's best. The xArm 7's rows,
+    nominal in the search, are the arm's own (refined) in the sweep."""
+    robot = geoik.robot(name)
     rng = np.random.default_rng(34)
-    q = sample_q(robot, 6, rng)
+    q = sample_q(robot, poses, rng)
     R, p = robot.fk(q)
     seed = np.clip(q + rng.normal(scale=0.4, size=q.shape), robot.limits[:, 0], robot.limits[:, 1])
     best = robot.ik_closest(R, p, q_seed=seed)
     assert best.locked_joint == 6
-    lo, hi = robot.limits[6]
-    values = np.linspace(lo, hi, 20001)
-    for i in range(6):
+    lo, hi = np.clip(robot.limits[6], -np.pi, np.pi)
+    values = np.linspace(lo, hi, values)
+    for i in range(poses):
         Q, ok = robot.end_lock.solve(np.broadcast_to(R[i], (len(values), 3, 3)),
-                                     np.broadcast_to(p[i], (len(values), 3)), values)
+                                     np.broadcast_to(p[i], (len(values), 3)), values, exact=True)
         _, d = lim.nearest_distance(Q, seed[i], robot.limits)
         d = np.where(~ok | np.isnan(d), np.inf, d)
         assert best.distance[i] <= d.min() + 1e-12, (i, best.distance[i], d.min())

@@ -390,11 +390,12 @@ class SevenDofRobot:
         refined by golden-section search on their branch within one sweep step either side;
         the nearest exact solution wins, least-squares ones only where there is no exact one.
         Other 7R arms: the same over the angle of a lockable joint (ik_closest(...).
-        locked_joint) within its limits: in C++ where it is an exact end lock (the Panda and
-        FR3: sew_search.hpp's closest, 72 samples, golden sections on the 3 best; a pose it
-        finds no exact solution for goes to the Python search), else in Python: sweep then
-        REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each round 1/8
-        as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
+        locked_joint) within its limits: in C++ on the arms with psi by search (the Panda,
+        FR3 and xArm 7: sew_search.hpp's closest, 72 samples, golden sections on the 3 best,
+        on the xArm 7 each row they take polished on the arm; a pose it finds no exact
+        solution for goes to the Python search), else in Python (the Gen3 and Rizon 4): sweep
+        then REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each
+        round 1/8 as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
         solution fits the limits: q NaN, branch -1, distance inf."""
         weights = lim.check_weights(weights, 7)
         lim.check_metric(metric)
@@ -413,7 +414,7 @@ class SevenDofRobot:
             shape = lambda a, extra=(): a.reshape(leading + extra)
             return IKChoice7(shape(q, (7,)), shape(ls), shape(br.astype(int)), shape(dist), shape(psi), -1)
         joint = -1 if srs else self._lock_joint()
-        if self.psi_method == "search" and not self.end_lock.near:
+        if self.psi_method == "search":
             # in C++ over the held joint; the poses it finds no exact solution for (beyond
             # reach: least-squares rows) by the search below
             w = np.ones(7) if weights is None else np.asarray(weights, dtype=float)

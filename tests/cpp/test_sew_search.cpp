@@ -49,6 +49,11 @@ void test_sew_search() {
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(near.distance <= 1e-9 && near.branch >= 0, "sew search closest: the seed's own q missed by %g",
         near.distance);
+  int own_missed = 0;  // every seed on the self-motion (closest tries the seed's own q7)
+  for (int i = 0; i < n; ++i)
+    own_missed += !(search.closest(R.data() + 9 * i, p.data() + 3 * i, qs[i], limits, Q7::Ones(),
+                                   JointMetric::l2).distance <= 1e-9);
+  CHECK(own_missed == 0, "sew search closest: %d of %d seeds on the self-motion missed", own_missed, n);
   int missed = 0, differ = 0, shown = 0;
   double worst_pose = 0, worst_psi = 0;
   for (int i = 0; i < n; ++i) {

@@ -276,9 +276,12 @@ template <typename Solver, typename T> class SewSearch {
   /// self-motion, searched over the held joint within its limits: K samples (one stack
   /// solve), every exact row's distance (closest.hpp: each joint shifted into the limits
   /// nearest the seed's), then the best `candidates` local minima of each branch refined by
-  /// golden sections within one sample step either side, and the sweep's own best kept
-  /// should a refinement do worse. Exact held arms only (not near: their rows would need
-  /// refining on the arm). No heap.
+  /// golden sections within one sample step either side, as is the branch nearest the seed
+  /// at the seed's own held angle, and the sweep's own best kept should a refinement do
+  /// worse. On a near-family held arm the sweep ranks the nominal
+  /// arm's rows (within the arm's gap of its own: enough to choose where to look) and every
+  /// row the golden sections take is polished on the arm (polish_held) before its distance
+  /// counts, so the answer is the arm's own solution. No heap.
   template <int K = 72>
   Choice closest(const T* R_in, const T* p_in, const Q7& seed, const Eigen::Matrix<T, 7, 2>& limits,
                  const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 48) const {
@@ -318,6 +321,7 @@ template <typename Solver, typename T> class SewSearch {
       row6(job, b, x, q6, ls);
       Q7 q, shifted;
       if (!assemble(q6, ls, x, q)) return inf;  // the row does not reach the pose
+      if (near_ && !polish_held(job, q)) return inf;
       const T d = cost(q, &shifted);
       if (d < out.distance) out = {shifted, b, d, x};
       return d;
@@ -337,9 +341,8 @@ template <typename Solver, typename T> class SewSearch {
     std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
                       [&](int u, int v) { return c[u] < c[v]; });
     const T g = T(0.6180339887498949);
-    for (int i = 0; i < n; ++i) {
-      const int b = minima[i] % M;
-      T a = th[minima[i] / M] - step, z = th[minima[i] / M] + step;
+    const auto refine = [&](int b, T centre) {  // golden sections within a step of centre
+      T a = centre - step, z = centre + step;
       if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
       T x1 = z - g * (z - a), x2 = a + g * (z - a), f1 = take(b, x1), f2 = take(b, x2);
       for (int it = 0; it < iterations; ++it) {
@@ -349,7 +352,19 @@ template <typename Solver, typename T> class SewSearch {
           a = x1, x1 = x2, f1 = f2, x2 = a + g * (z - a), f2 = take(b, x2);
         }
       }
+    };
+    for (int i = 0; i < n; ++i) refine(minima[i] % M, th[minima[i] / M]);
+    // The seed's own held angle, every branch: a seed on the self-motion (the joints the arm
+    // is at) is found there, even where its branch is out of the limits or missing at the
+    // samples either side (beside a limit or a fold). The branch nearest there refined too.
+    const T own = std::min(std::max(wrap(seed[j]), lo), hi);
+    int own_b = -1;
+    T own_d = inf;
+    for (int b = 0; b < M; ++b) {
+      const T d = take(b, own);
+      if (d < own_d) own_d = d, own_b = b;
     }
+    if (own_b >= 0) refine(own_b, own);
     return out;
   }
 
@@ -610,16 +625,47 @@ template <typename Solver, typename T> class SewSearch {
     return near_ || r.polish ? std::isfinite(e) && polish(job, q) : std::abs(e) <= T(o_.psi_tol);
   }
 
-  /// Newton on the 7R arm from q: the tool point, the rotation vector of R R(q)^T and psi.
+  /// The pose's miss as Newton's right-hand side: the tool point's, then the rotation vector
+  /// of R R(q)^T (to first order).
+  Vec6<T> pose_rhs(const Job& job, const Pose<T>& X) const {
+    const Mat3<T> D = job.R * X.R.transpose();
+    Vec6<T> rhs;
+    rhs << job.p - X.p, T(0.5) * Vec3<T>(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+    return rhs;
+  }
+
+  bool reaches(const Job& job, const Pose<T>& X) const {
+    return (X.p - job.p).norm() <= T(o_.polish_tol) * size_ &&
+           (X.R - job.R).cwiseAbs().maxCoeff() <= T(o_.polish_tol);
+  }
+
+  /// Newton on the 7R arm from q with the held joint fixed: the pose's 6 equations in the
+  /// other six joints. closest's rows on a near-family held arm: the nominal arm's row at
+  /// the held angle is within the arm's gap of the arm's own, so a few steps make it exact.
+  bool polish_held(const Job& job, Q7& q) const {
+    Eigen::Matrix<T, 7, 7> A;
+    Eigen::Matrix<T, 6, 6> J;
+    for (int it = 0; it < o_.polish_steps; ++it) {
+      jacobian(q, A);
+      for (int i = 0, c = 0; i < 7; ++i)
+        if (i != lock_.joint) J.col(c++) = A.template block<6, 1>(0, i);
+      const Vec6<T> dq = Eigen::PartialPivLU<Eigen::Matrix<T, 6, 6>>(J).solve(pose_rhs(job, fwdkin(kin_, q)));
+      for (int i = 0, c = 0; i < 7; ++i)
+        if (i != lock_.joint) q[i] += dq[c++];
+      if (!q.allFinite()) return false;
+    }
+    for (int k = 0; k < 7; ++k) q[k] = wrap(q[k]);
+    return reaches(job, fwdkin(kin_, q));
+  }
+
+  /// Newton on the 7R arm from q: the pose's 6 equations and psi's.
   bool polish(const Job& job, Q7& q) const {
     using M7 = Eigen::Matrix<T, 7, 7>;
     const T dq = T(o_.polish_dq);
     for (int it = 0; it < o_.polish_steps; ++it) {
       const Pose<T> X = fwdkin(kin_, q);
-      const Mat3<T> D = job.R * X.R.transpose();
       Q7 rhs;
-      rhs.template head<3>() = job.p - X.p;
-      rhs.template segment<3>(3) = T(0.5) * Vec3<T>(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
+      rhs.template head<6>() = pose_rhs(job, X);
       rhs[6] = -wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi);
       M7 A;
       jacobian(q, A);
@@ -634,9 +680,7 @@ template <typename Solver, typename T> class SewSearch {
     }
     for (int k = 0; k < 7; ++k) q[k] = wrap(q[k]);
     const Pose<T> X = fwdkin(kin_, q);
-    return (X.p - job.p).norm() <= T(o_.polish_tol) * size_ &&
-           (X.R - job.R).cwiseAbs().maxCoeff() <= T(o_.polish_tol) &&
-           std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.psi_tol);
+    return reaches(job, X) && std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.psi_tol);
   }
 
   /// The geometric Jacobian's 6 rows (tool point velocity, angular velocity) into A's top.
