@@ -326,14 +326,16 @@ def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint(name):
     assert np.abs(p_c - p).max() < 1e-12 * robot.size and np.abs(R_c - R).max() < 1e-12
 
 
-@pytest.mark.parametrize("name,found", [("franka_panda", 100), ("franka_fr3", 100),
+@pytest.mark.parametrize("name,found", [("kuka_iiwa14", 100), ("rokae_xmate_pro7", 100),
+                                        ("franka_panda", 100), ("franka_fr3", 100),
                                         ("ufactory_xarm7", 99)])
 def test_ik_closest_seeded_on_the_self_motion_returns_the_seed(name, found):
     """A seed that reaches the pose (the joints the arm is at) is its own nearest solution:
-    returned on 100 random q, exact. Before closest tried the seed's own q7, the Panda missed
-    12 of 300 (the seed's branch out of the limits or past a fold at the samples either side,
-    up to 4.9 rad away). The xArm 7 misses 1 of 300 (rng 8): there the nominal held arm's row
-    at the seed's q7 is least-squares, 8e-3 rad from the arm's own, beside a fold."""
+    returned on 100 random q, exact. Before closest tried the seed's own psi (SRS) or q7, of
+    300 q seeded at themselves the iiwa 14 missed 4, the Panda 12 (the seed's branch out of
+    the limits or past a fold at the samples either side; answers up to 4.9 rad away). The
+    xArm 7 misses 1 of 300 (rng 8): there the nominal held arm's row at the seed's q7 is
+    least-squares, 8e-3 rad from the arm's own, beside a fold."""
     robot = geoik.robot(name)
     q = sample_q(robot, 100, np.random.default_rng(35))
     R, p = robot.fk(q)

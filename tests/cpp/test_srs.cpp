@@ -48,6 +48,12 @@ template <typename T> void test_srs_kind(SewKind kind, double joint_tol, double 
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(near.distance <= T(joint_tol) && !near.is_ls, "SRS closest: the seed's own q missed by %g",
         double(near.distance));
+  int own_missed = 0;  // seeds on the self-motion (closest tries the seed's own psi)
+  const int n_own = std::min(n, 200);  // (a closest is a few hundred solves: the sanitizers')
+  for (int i = 0; i < n_own; ++i)
+    own_missed += !(solver.closest(R.data() + 9 * i, p.data() + 3 * i, qs[i], limits, Q7::Ones(), 0)
+                        .distance <= T(joint_tol));
+  CHECK(own_missed == 0, "SRS closest: %d of %d seeds on the self-motion missed", own_missed, n_own);
   int missed = 0, differ = 0, flagged = 0;
   double worst_pose = 0;
   for (int i = 0; i < n; ++i) {

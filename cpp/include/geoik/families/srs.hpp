@@ -303,10 +303,10 @@ template <typename T> class SRSSolver {
   /// psi swept at K values over a turn, each branch's distance (metric 0 l2, 1 l1, 2 linf of
   /// weights times |dq|, each joint shifted by 2pi into the limits nearest the seed's; an
   /// exact solution always before a least-squares one), then the best `candidates` local
-  /// minima (at most one SIMD packet's lanes) refined side by side on SIMD lanes by
-  /// golden-section search on their branch within one sweep step either side (iterations
-  /// steps, each 0.618 as wide), and the sweep's own best kept should a refinement do worse.
-  /// No heap.
+  /// minima and the branch nearest the seed at the seed's own psi refined side by side on
+  /// SIMD lanes by golden-section search on their branch within one sweep step either side
+  /// (iterations steps, each 0.618 as wide), and the sweep's own best kept should a
+  /// refinement do worse. No heap.
   template <int K = 72>
   Closest closest(const T* R, const T* p, const Q& seed, const Eigen::Matrix<T, 7, 2>& limits,
                   const Q& weights, int metric, int candidates = 3, int iterations = 48) const {
@@ -364,11 +364,32 @@ template <typename T> class SRSSolver {
     const int n = std::min(candidates, count);
     std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
                       [&](int u, int v) { return c[u] < c[v]; });
-    // Golden-section search on every candidate at once, one candidate a SIMD lane (lanes past
-    // the candidates repeat the first), each on its branch.
+    // The candidates: those minima, and the branch nearest the seed at the seed's own psi
+    // (a seed on the self-motion, the joints the arm is at, is found there even where its
+    // branch is out of the limits or missing at the samples either side). That branch at
+    // that psi is an answer as it is.
+    std::array<T, 8 * K + 1> centres, branches;
+    for (int i = 0; i < n; ++i) centres[i] = psis[minima[i] / 8], branches[i] = T(minima[i] % 8);
+    int n_cand = n;
+    const T psi_seed = sew_angle(seed);
+    if (std::isfinite(psi_seed)) {
+      std::array<T, 56> Qo;
+      std::array<bool, 8> lso;
+      solve(1, R, p, &psi_seed, Qo.data(), lso.data());
+      int b_seed = -1;
+      T d_seed = inf;
+      for (int b = 0; b < 8; ++b) {
+        const T d = cost(Eigen::Map<const Q>(Qo.data() + 7 * b), lso[b], &shifted);
+        if (d < d_seed) d_seed = d, b_seed = b;
+        if (d < out.distance)
+          out.distance = d, out.q = shifted, out.is_ls = lso[b], out.branch = b, out.psi = psi_seed;
+      }
+      if (b_seed >= 0) centres[n_cand] = psi_seed, branches[n_cand++] = T(b_seed);
+    }
+    // Golden-section search on the candidates W at a time, one candidate a SIMD lane (lanes
+    // past the candidates repeat the batch's first), each on its branch within a sweep step.
     using SIMD = lanes::Pack<T>;
     constexpr int W = SIMD::size;
-    const int m = std::min(n, W);
     alignas(64) std::array<T, W> a, z, x1, x2, f1, f2, xs, fs, br;
     alignas(64) std::array<std::array<T, W>, 7> qs;
     alignas(64) std::array<T, W> lss;
@@ -393,13 +414,14 @@ template <typename T> class SRSSolver {
       }
     };
     const T g = T(0.6180339887498949);
-    for (int l = 0; l < W; ++l) {
-      const int at = minima[l < m ? l : 0];
-      br[l] = T(at % 8);
-      a[l] = psis[at / 8] - step, z[l] = psis[at / 8] + step;
-      x1[l] = z[l] - g * (z[l] - a[l]), x2[l] = a[l] + g * (z[l] - a[l]);
-    }
-    if (m > 0) {
+    for (int first = 0; first < n_cand; first += W) {
+      const int m = std::min(W, n_cand - first);
+      for (int l = 0; l < W; ++l) {
+        const int i = first + (l < m ? l : 0);
+        br[l] = branches[i];
+        a[l] = centres[i] - step, z[l] = centres[i] + step;
+        x1[l] = z[l] - g * (z[l] - a[l]), x2[l] = a[l] + g * (z[l] - a[l]);
+      }
       eval(x1, f1);
       eval(x2, f2);
       for (int it = 0; it < iterations; ++it) {
@@ -412,16 +434,16 @@ template <typename T> class SRSSolver {
         eval(xs, fs);
         for (int l = 0; l < W; ++l) (xs[l] == x1[l] ? f1[l] : f2[l]) = fs[l];
       }
-    }
-    for (int l = 0; l < m; ++l) {
-      const T x = f1[l] <= f2[l] ? x1[l] : x2[l];
-      Q q;
-      bool ls_x;
-      solve_branch(R, p, x, int(br[l]), q, ls_x);
-      const T d = cost(q, ls_x, &shifted);
-      if (d < out.distance) {
-        out.distance = d, out.q = shifted, out.is_ls = ls_x, out.branch = int(br[l]);
-        out.psi = lanes::wrap_to_pi(lanes::Pack<T, T>{x}).v;
+      for (int l = 0; l < m; ++l) {
+        const T x = f1[l] <= f2[l] ? x1[l] : x2[l];
+        Q q;
+        bool ls_x;
+        solve_branch(R, p, x, int(br[l]), q, ls_x);
+        const T d = cost(q, ls_x, &shifted);
+        if (d < out.distance) {
+          out.distance = d, out.q = shifted, out.is_ls = ls_x, out.branch = int(br[l]);
+          out.psi = lanes::wrap_to_pi(lanes::Pack<T, T>{x}).v;
+        }
       }
     }
     if (out.is_ls) out.distance -= penalty;
