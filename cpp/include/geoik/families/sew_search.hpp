@@ -278,10 +278,10 @@ template <typename Solver, typename T> class SewSearch {
   /// nearest the seed's), then the best `candidates` local minima of each branch refined by
   /// golden sections within one sample step either side, as is the branch nearest the seed
   /// at the seed's own held angle, and the sweep's own best kept should a refinement do
-  /// worse. On a near-family held arm the sweep ranks the nominal
-  /// arm's rows (within the arm's gap of its own: enough to choose where to look) and every
-  /// row the golden sections take is polished on the arm (polish_held) before its distance
-  /// counts, so the answer is the arm's own solution. No heap.
+  /// worse. On a near-family held arm the sweep ranks the nominal arm's rows (within the
+  /// arm's gap of its own: enough to choose where to look) and every row the golden sections
+  /// take is polished on the arm (polish_held) before its distance counts, so the answer is
+  /// the arm's own solution. No heap.
   template <int K = 72>
   Choice closest(const T* R_in, const T* p_in, const Q7& seed, const Eigen::Matrix<T, 7, 2>& limits,
                  const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 48) const {
@@ -314,7 +314,6 @@ template <typename Solver, typename T> class SewSearch {
         c[M * k + b] = assemble(Q6.data() + 6 * (M * k + b), ls[M * k + b], th[k], q) ? cost(q, nullptr) : inf;
         if (c[M * k + b] < c[best]) best = M * k + b;
       }
-    if (!(c[best] < inf)) return out;
     const auto take = [&](int b, T x) {  // branch b at x, if nearer than the answer so far
       T q6[6];
       bool ls;
@@ -326,7 +325,7 @@ template <typename Solver, typename T> class SewSearch {
       if (d < out.distance) out = {shifted, b, d, x};
       return d;
     };
-    take(best % M, th[best / M]);
+    if (c[best] < inf) take(best % M, th[best / M]);  // else only the seed's own q7 may fit
     // The local minima of each branch along the sweep (cyclic where the range is a turn).
     std::array<int, M * K> minima;
     int count = 0;

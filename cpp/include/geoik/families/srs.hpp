@@ -348,10 +348,11 @@ template <typename T> class SRSSolver {
         if (c[8 * k + b] < c[8 * best_k + best_b]) best_k = k, best_b = b;
       }
     Closest out{Q::Constant(std::numeric_limits<T>::quiet_NaN()), true, -1, inf, std::numeric_limits<T>::quiet_NaN()};
-    if (!(c[8 * best_k + best_b] < inf)) return out;
     Q shifted;
-    out.distance = cost(Eigen::Map<const Q>(Qs.data() + 56 * best_k + 7 * best_b), ls[8 * best_k + best_b], &shifted);
-    out.q = shifted, out.is_ls = ls[8 * best_k + best_b], out.branch = best_b, out.psi = psis[best_k];
+    if (c[8 * best_k + best_b] < inf) {  // else only the seed's own psi below may fit
+      out.distance = cost(Eigen::Map<const Q>(Qs.data() + 56 * best_k + 7 * best_b), ls[8 * best_k + best_b], &shifted);
+      out.q = shifted, out.is_ls = ls[8 * best_k + best_b], out.branch = best_b, out.psi = psis[best_k];
+    }
     // The local minima of each branch along the (cyclic) sweep, best first.
     std::array<int, 8 * K> minima;
     int count = 0;
