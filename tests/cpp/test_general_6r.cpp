@@ -109,6 +109,91 @@ void test_null_vector() {
         rank_11, rank_10);
 }
 
+/// PivotedLU<12>: A x = b solved to rounding on random matrices; rcond exactly 1 / (||A||_1
+/// ||A^-1||_1) on matrices whose inverse is known: a diagonal one (min |d| / max |d|), and the
+/// upper bidiagonal one with 1 and -1 (its inverse the upper triangle of ones: 1 / (2 N)), its
+/// rows shuffled (a row swap keeps both 1-norms, and makes the elimination pivot); a singular
+/// one flagged, rcond zero.
+void test_lu() {
+  std::mt19937 rng(19);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst = 0;
+  for (int t = 0; t < 200; ++t) {
+    Mat12 A;
+    Eigen::Matrix<double, 12, 1> x, b, got;
+    for (int i = 0; i < 12; ++i) {
+      x[i] = N(rng);
+      for (int j = 0; j < 12; ++j) A(i, j) = N(rng);
+    }
+    b = A * x;
+    Eigen::internal::set_is_malloc_allowed(false);
+    const PivotedLU<double, 12> lu(A);
+    lu.solve(b, got);
+    Eigen::internal::set_is_malloc_allowed(true);
+    // |x - got| <= cond eps |x|, up to a modest factor
+    worst = std::max(worst, lu.rcond() * (got - x).norm() / x.norm());
+  }
+  CHECK(worst < 1e-14, "rcond |x - A^-1 b| / |x| = %g", worst);
+  Mat12 D = Mat12::Zero();
+  for (int i = 0; i < 12; ++i) D(i, i) = (i % 2 ? -1.0 : 1.0) * std::pow(2.0, i - 4);
+  const double rc_d = PivotedLU<double, 12>(D).rcond();
+  CHECK(rc_d == std::pow(2.0, -11), "diagonal: rcond %.17g, want 2^-11", rc_d);
+  Mat12 B = Mat12::Identity();
+  for (int i = 0; i + 1 < 12; ++i) B(i, i + 1) = -1;
+  std::array<int, 12> rows;
+  for (int i = 0; i < 12; ++i) rows[i] = i;
+  std::shuffle(rows.begin(), rows.end(), rng);
+  Mat12 PB;
+  for (int i = 0; i < 12; ++i) PB.row(i) = B.row(rows[i]);
+  const double rc_b = PivotedLU<double, 12>(PB).rcond();
+  CHECK(std::abs(rc_b * 24 - 1) < 1e-15, "bidiagonal, rows shuffled: rcond %.17g, want 1/24", rc_b);
+  Mat12 S = PB;
+  S.row(5) = S.row(2) + S.row(7);
+  S.row(9) = S.row(2);
+  const PivotedLU<double, 12> singular(S);
+  CHECK(singular.rcond() < 1e-15, "a singular matrix: rcond %g", singular.rcond());
+}
+
+/// PivotedQR<14, 8>: Q^T A P is R (upper triangular, |R(k, k)| not increasing) to rounding;
+/// the least-squares solution meets the normal equations A^T (A x - b) = 0; a column that is
+/// a combination of two others leaves R(7, 7) at rounding level.
+void test_pivoted_qr() {
+  std::mt19937 rng(23);
+  std::normal_distribution<double> N(0.0, 1.0);
+  double worst_r = 0, worst_normal = 0, rank_7 = 0;
+  bool ordered = true;
+  for (int t = 0; t < 200; ++t) {
+    Eigen::Matrix<double, 14, 8> A;
+    Eigen::Matrix<double, 14, 1> b;
+    for (int i = 0; i < 14; ++i) {
+      b[i] = N(rng);
+      for (int j = 0; j < 8; ++j) A(i, j) = N(rng) * std::pow(10.0, j % 3);
+    }
+    Eigen::internal::set_is_malloc_allowed(false);
+    const PivotedQR<double, 14, 8> qr(A);
+    double x[8];
+    qr.solve(b, x);
+    Eigen::internal::set_is_malloc_allowed(true);
+    for (int k = 0; k < 8; ++k) {
+      Eigen::Matrix<double, 14, 1> c = A.col(qr.col[k]);
+      qr.apply_qt(c);
+      for (int i = 0; i < 14; ++i)
+        worst_r = std::max(worst_r, std::abs(c[i] - (i <= k ? qr.r[i][k] : 0.0)) / A.norm());
+      ordered = ordered && (k == 0 || std::abs(qr.r[k][k]) <= std::abs(qr.r[k - 1][k - 1]));
+    }
+    const Eigen::Matrix<double, 8, 1> xv = Eigen::Map<Eigen::Matrix<double, 8, 1>>(x);
+    worst_normal = std::max(worst_normal, (A.transpose() * (A * xv - b)).norm() /
+                                              (A.norm() * A.norm() * xv.norm() + A.norm() * b.norm()));
+    A.col(t % 8) = A.col((t + 3) % 8) * N(rng) - A.col((t + 5) % 8) * N(rng);
+    const PivotedQR<double, 14, 8> deficient(A);
+    rank_7 = std::max(rank_7, std::abs(deficient.r[7][7] / deficient.r[0][0]));
+  }
+  CHECK(worst_r < 1e-15, "Q^T A P - R: %g of |A|", worst_r);
+  CHECK(ordered, "|R(k, k)| not increasing");
+  CHECK(worst_normal < 1e-15, "normal equations: %g", worst_normal);
+  CHECK(rank_7 < 1e-14, "rank 7: |R(7, 7) / R(0, 0)| = %g", rank_7);
+}
+
 /// monomial_members: two solutions' monomial vectors (x4^i x5^j) from a random basis of their
 /// span, each recovered to rounding (the sine of its angle to the nearest member: 4e-10 at
 /// worst, where two solutions are close); every third pair shares x4 and every third x5, as a
@@ -220,6 +305,8 @@ void test_ur_by_the_loop() {
 int main() {
   geoik::test_eigenvalues();
   geoik::test_null_vector();
+  geoik::test_lu();
+  geoik::test_pivoted_qr();
   geoik::test_monomial_members();
   geoik::test_random_arms();
   geoik::test_sixteen();

@@ -13,23 +13,11 @@
 #include <complex>
 #include <limits>
 
+#include "geoik/householder.hpp"
+
 namespace geoik {
 
 namespace detail {
-
-/// The Householder reflector P = I - beta w w^T with P x = -sigma e_0 (sigma = +-|x|, the sign
-/// of x_0, so that w_0 = x_0 + sigma does not cancel). Returns false for x = 0 (P = I).
-template <typename T, int K> bool reflector(const T (&x)[K], T (&w)[K], T& beta) {
-  T scale = T(0);
-  for (int i = 0; i < K; ++i) scale = std::max(scale, std::abs(x[i]));
-  if (scale == T(0)) return false;
-  T norm2 = T(0);
-  for (int i = 0; i < K; ++i) w[i] = x[i] / scale, norm2 += w[i] * w[i];
-  const T sigma = std::copysign(std::sqrt(norm2), w[0]);
-  w[0] += sigma;
-  beta = T(1) / (sigma * w[0]);  // w^T w = 2 sigma w_0
-  return true;
-}
 
 /// a <- P a on rows r0..r0+len-1, columns c0..c1; then a <- a P on those columns, rows
 /// i0..i1 (P = I - beta w w^T, w's first len entries).

@@ -23,8 +23,6 @@
 
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
 
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -33,7 +31,9 @@
 
 #include "geoik/eigenvalues.hpp"
 #include "geoik/family.hpp"
+#include "geoik/householder.hpp"
 #include "geoik/kinematics.hpp"
+#include "geoik/lu.hpp"
 #include "geoik/null_vector.hpp"
 #include "geoik/refine.hpp"
 #include "geoik/rot.hpp"
@@ -207,7 +207,9 @@ Refinement<T> polish(const Kinematics<T>& kin, const Mat3<T>& R, const Vec3<T>& 
   Vec6<T> q = r.q;
   evaluate(q);
   for (int k = 1; k <= steps && (past_tolerance || !r.converged); ++k) {
-    q += Eigen::PartialPivLU<Eigen::Matrix<T, 6, 6>>(J).solve(e);
+    Vec6<T> dq;
+    PivotedLU<T, 6>(J).solve(e, dq);
+    q += dq;
     evaluate(q);
     const T pe = e.template head<3>().norm() * size, oe = e.template tail<3>().norm();
     if (!std::isfinite(pe + oe)) break;
@@ -499,14 +501,18 @@ template <typename T> class General6R {
       for (int y = 0; y < 3; ++y)
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) C.col(3 * x + y) += F(x, i) * F(y, j) * S.col(3 * i + j);
-    const Eigen::Matrix<T, 14, 8> B = C.template rightCols<8>();
-    const Eigen::ColPivHouseholderQR<Eigen::Matrix<T, 14, 8>> qr(B);
-    const auto& Rq = qr.matrixQR();
-    if (!(std::abs(Rq(7, 7)) > std::max(T(1e-10), T(100) * eps) * std::abs(Rq(0, 0)))) return 0;
-    const Eigen::Matrix<T, 14, 14> Q = qr.householderQ();
-    Mat14x27 Lp = f.L;
-    Lp.col(0) -= C.col(0);
-    const Eigen::Matrix<T, 6, 27> E = Q.template rightCols<6>().transpose() * Lp;
+    // (q1, q2)'s 8 products: B = C's last 8 columns, A P = Q R; Q's last 6 columns span
+    // B's left null space, and E (6x27) is the (q3, q4, q5) side's table on them.
+    const PivotedQR<T, 14, 8> qr(C.template rightCols<8>());
+    if (!(std::abs(qr.r[7][7]) > std::max(T(1e-10), T(100) * eps) * std::abs(qr.r[0][0])))
+      return 0;
+    Eigen::Matrix<T, 6, 27> E;
+    for (int c = 0; c < 27; ++c) {
+      Eq14<T> x = f.L.col(c);
+      if (c == 0) x -= C.col(0);
+      qr.apply_qt(x);
+      E.col(c) = x.template tail<6>();
+    }
     // G(n, 9 a + 3 y + z): (1, c3, s3) basis a, x4^y x5^z
     Eigen::Matrix<T, 6, 27> G = Eigen::Matrix<T, 6, 27>::Zero();
     const Mat3<T> T4 = half_angle<T>(t4), T5 = half_angle<T>(t5);
@@ -519,7 +525,7 @@ template <typename T> class General6R {
     static constexpr T t3s[n_t3] = {T(0.3183098862), T(2.2214414691), T(-1.6180339887),
                                     T(-2.7182818285)};
     std::array<Mat12, 3> Sg, best;
-    Eigen::PartialPivLU<Mat12> lu, best_lu;
+    PivotedLU<T, 12> lu, best_lu;
     T best_rcond = T(0), t3 = t3s[0];
     for (int c = 0; c < n_t3; ++c) {
       const Mat3<T> T3 = half_angle<T>(t3s[c]);
@@ -539,8 +545,13 @@ template <typename T> class General6R {
     cond = T(1) / best_rcond;
     Mat24 M = Mat24::Zero();
     M.template block<12, 12>(0, 12).setIdentity();
-    M.template block<12, 12>(12, 0) = -best_lu.solve(best[0]);
-    M.template block<12, 12>(12, 12) = -best_lu.solve(best[1]);
+    for (int j = 0; j < 12; ++j) {  // the bottom blocks -S2^-1 S0, -S2^-1 S1
+      T x[12];
+      best_lu.solve(best[0].col(j), x);
+      for (int i = 0; i < 12; ++i) M(12 + i, j) = -x[i];
+      best_lu.solve(best[1].col(j), x);
+      for (int i = 0; i < 12; ++i) M(12 + i, 12 + j) = -x[i];
+    }
     // Its eigenvalues: the 16 solutions' x3 and, on every arm, the 8 non-real +-i (dropped
     // below with every other non-real pair). Deflating +-i first (a 16x16 Schur) measured no
     // faster (69 against 71 us) and cost two more fixed-size decompositions to compile.
@@ -572,7 +583,8 @@ template <typename T> class General6R {
         for (int j = 0; j < 3; ++j)
           for (int c = 0; c < 3; ++c) x45[9 * i + 3 * j + c] = b3[i] * b4[j] * b5[c];
       const Eq14<T> rhs = f.L * x45 - C.col(0);
-      const Eigen::Matrix<T, 8, 1> x = qr.solve(rhs);  // (c2, s2, c1, c1c2, c1s2, s1, ...)
+      T x[8];  // (c2, s2, c1, c1c2, c1s2, s1, ...)
+      qr.solve(rhs, x);
       const T q1 = std::atan2(x[5], x[2]), q2 = std::atan2(x[1], x[0]);
       Mat3<T> R_05 = Mat3<T>::Identity();
       const T qs[5] = {q1, q2, q3, q4, q5};

@@ -34,6 +34,7 @@
 #include "geoik/family.hpp"
 #include "geoik/kinematics.hpp"
 #include "geoik/lane_io.hpp"
+#include "geoik/lu.hpp"
 #include "geoik/rot.hpp"
 
 namespace geoik {
@@ -648,7 +649,8 @@ template <typename Solver, typename T> class SewSearch {
       jacobian(q, A);
       for (int i = 0, c = 0; i < 7; ++i)
         if (i != lock_.joint) J.col(c++) = A.template block<6, 1>(0, i);
-      const Vec6<T> dq = Eigen::PartialPivLU<Eigen::Matrix<T, 6, 6>>(J).solve(pose_rhs(job, fwdkin(kin_, q)));
+      Vec6<T> dq;
+      PivotedLU<T, 6>(J).solve(pose_rhs(job, fwdkin(kin_, q)), dq);
       for (int i = 0, c = 0; i < 7; ++i)
         if (i != lock_.joint) q[i] += dq[c++];
       if (!q.allFinite()) return false;
@@ -674,7 +676,9 @@ template <typename Solver, typename T> class SewSearch {
         const Pose<T> Xp = fwdkin(kin_, qp), Xm = fwdkin(kin_, qm);
         A(6, k) = wrap(points_.psi(qp.data(), Xp.R, Xp.p, sew_) - points_.psi(qm.data(), Xm.R, Xm.p, sew_)) / (T(2) * dq);
       }
-      q += Eigen::PartialPivLU<M7>(A).solve(rhs);
+      Q7 step;
+      PivotedLU<T, 7>(A).solve(rhs, step);
+      q += step;
       if (!q.allFinite()) return false;
     }
     for (int k = 0; k < 7; ++k) q[k] = wrap(q[k]);
