@@ -42,6 +42,8 @@ bench=$!
 
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q ".[test]"
+# --no-compile: no byte-compiling of every installed module (dask, matplotlib, urchin's
+# renderer...), 44 of pip's 77 s here; Python compiles what is imported, once, as it is.
+.venv/bin/python -m pip install -q --no-compile ".[test]"
 
 wait "$bench" || { cat build/bench/build.log >&2; exit 1; }
