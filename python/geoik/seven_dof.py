@@ -387,12 +387,12 @@ class SevenDofRobot:
         SRS arms (in C++, geoik::SRSSolver::closest): psi is swept at 72 values, every
         branch's distance (each joint shifted by 2 pi into the limits nearest the seed's,
         metric and weights as for the 6R ik_closest) computed, and the best 3 local minima
-        and the branch nearest the seed at the seed's own psi refined by golden-section
-        search on their branch within one sweep step either side;
+        and the branch nearest the seed at the seed's own psi refined by Brent's search
+        (geoik/brent.hpp) on their branch within one sweep step either side;
         the nearest exact solution wins, least-squares ones only where there is no exact one.
         Other 7R arms: the same over the angle of a lockable joint (ik_closest(...).
         locked_joint) within its limits: in C++ on the arms with psi by search (the Panda,
-        FR3 and xArm 7: sew_search.hpp's closest, 72 samples, golden sections on the 3 best
+        FR3 and xArm 7: sew_search.hpp's closest, 72 samples, Brent's search on the 3 best
         and at the seed's own angle, on the xArm 7 each row they take polished on the arm; a pose it finds no exact
         solution for goes to the Python search), else in Python (the Gen3 and Rizon 4): sweep
         then REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each

@@ -1,4 +1,5 @@
 // C++ tests of the geoik core, in float and double: exits non-zero on the first failure.
+#include <geoik/brent.hpp>
 #include <geoik/geoik.hpp>
 #include <geoik/quartic.hpp>
 #include <geoik/sp5.hpp>
@@ -432,6 +433,35 @@ void test_closest() {
   CHECK(d.branch == 1 && d.is_ls && d.distance == 0.0, "the nearest least-squares row: %d", d.branch);
 }
 
+// Brent's search: a smooth minimum inside the bracket in a few evaluations (parabolas), a kink
+// by golden sections alone, a function that falls to an end of the bracket, and one whose
+// least is where it turns infinite (a joint leaving its limits): each found to the tolerance.
+void test_brent() {
+  const double inf = std::numeric_limits<double>::infinity(), tol = 4e-12;
+  const auto run = [&](auto f, double lo, double hi, double x0, bool parabolic, int& evals) {
+    Brent<double> s(lo, hi, x0, f(x0), tol, parabolic);
+    double x;
+    for (evals = 0; evals < 200 && s.propose(x); ++evals) s.take(f(x));
+    return s.x;
+  };
+  int n_smooth, n_golden, n_kink, n_end, n_edge;
+  const auto smooth = [](double x) { return 1 + (x - 0.3) * (x - 0.3) + 0.1 * std::pow(x - 0.3, 3); };
+  const double x_smooth = run(smooth, -1.0, 1.0, 0.0, true, n_smooth);
+  const double x_golden = run(smooth, -1.0, 1.0, 0.0, false, n_golden);
+  // (x to 1e-7: past sqrt(eps) the function's rounding hides the minimum from both)
+  CHECK(std::abs(x_smooth - 0.3) < 1e-7 && std::abs(x_golden - 0.3) < 1e-7 && n_smooth <= 25 &&
+            2 * n_smooth < n_golden,
+        "smooth: x %.17g in %d evaluations (golden sections %d)", x_smooth, n_smooth, n_golden);
+  const double x_kink = run([](double x) { return std::abs(x - 0.3); }, -1.0, 1.0, 0.0, false, n_kink);
+  CHECK(std::abs(x_kink - 0.3) <= 4 * tol && n_kink <= 60, "kink: x - 0.3 = %g in %d", x_kink - 0.3, n_kink);
+  const double x_end = run([](double x) { return x; }, -1.0, 1.0, 0.0, true, n_end);
+  CHECK(x_end + 1 <= 4 * tol, "falling to the end: x + 1 = %g in %d", x_end + 1, n_end);
+  const double x_edge = run([&](double x) { return x < 0.2 ? inf : (x - 0.1) * (x - 0.1); }, -1.0, 1.0,
+                            0.5, true, n_edge);
+  CHECK(x_edge >= 0.2 && x_edge - 0.2 <= 4 * tol, "least at the edge of the finite: x - 0.2 = %g in %d",
+        x_edge - 0.2, n_edge);
+}
+
 // A pose a half-turn away has no rotation axis in R_0T R^T - (R_0T R^T)^T: its error is pi,
 // never zero (a refinement would have called it converged).
 void test_half_turn_error() {
@@ -547,6 +577,7 @@ namespace geoik { void test_sew_search(); }  // test_sew_search.cpp
 
 int main() {
   test_closest();
+  test_brent();
   test_half_turn_error();
   test_no_malloc<float>();
   test_no_malloc<double>();

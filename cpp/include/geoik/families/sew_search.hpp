@@ -29,6 +29,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geoik/brent.hpp"
 #include "geoik/closest.hpp"
 #include "geoik/families/srs.hpp"
 #include "geoik/family.hpp"
@@ -277,15 +278,15 @@ template <typename Solver, typename T> class SewSearch {
   /// self-motion, searched over the held joint within its limits: K samples (one stack
   /// solve), every exact row's distance (closest.hpp: each joint shifted into the limits
   /// nearest the seed's), then the best `candidates` local minima of each branch refined by
-  /// golden sections within one sample step either side, as is the branch nearest the seed
-  /// at the seed's own held angle, and the sweep's own best kept should a refinement do
-  /// worse. On a near-family held arm the sweep ranks the nominal arm's rows (within the
-  /// arm's gap of its own: enough to choose where to look) and every row the golden sections
-  /// take is polished on the arm (polish_held) before its distance counts, so the answer is
-  /// the arm's own solution. No heap.
+  /// Brent's search (at most `iterations` evaluations) within one sample step either side,
+  /// as is the branch nearest the seed at the seed's own held angle, and the sweep's own best
+  /// kept should a refinement do worse. On a near-family held arm the sweep ranks the
+  /// nominal arm's rows (within the arm's gap of its own: enough to choose where to look)
+  /// and every row the searches take is polished on the arm (polish_held) before its
+  /// distance counts, so the answer is the arm's own solution. No heap.
   template <int K = 72>
   Choice closest(const T* R_in, const T* p_in, const Q7& seed, const Eigen::Matrix<T, 7, 2>& limits,
-                 const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 48) const {
+                 const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 64) const {
     static_assert(K <= max_samples, "closest: at most max_samples samples");
     const T inf = std::numeric_limits<T>::infinity();
     Choice out{Q7::Constant(std::numeric_limits<T>::quiet_NaN()), -1, inf, std::numeric_limits<T>::quiet_NaN()};
@@ -340,20 +341,19 @@ template <typename Solver, typename T> class SewSearch {
     const int n = std::min(candidates, count);
     std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
                       [&](int u, int v) { return c[u] < c[v]; });
-    const T g = T(0.6180339887498949);
-    const auto refine = [&](int b, T centre) {  // golden sections within a step of centre
-      T a = centre - step, z = centre + step;
+    // Brent within a step of centre, to a bracket of 1.6e-11 rad; parabolas for l2 alone
+    // (srs.hpp's closest says why).
+    const auto refine = [&](int b, T centre, T at_centre) {
+      T a = centre - step, z = centre + step, x;
       if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
-      T x1 = z - g * (z - a), x2 = a + g * (z - a), f1 = take(b, x1), f2 = take(b, x2);
-      for (int it = 0; it < iterations; ++it) {
-        if (f1 <= f2) {
-          z = x2, x2 = x1, f2 = f1, x1 = z - g * (z - a), f1 = take(b, x1);
-        } else {
-          a = x1, x1 = x2, f1 = f2, x2 = a + g * (z - a), f2 = take(b, x2);
-        }
-      }
+      Brent<T> search(a, z, centre, at_centre, T(4e-12), metric == JointMetric::l2);
+      for (int it = 0; it < iterations && search.propose(x); ++it) search.take(take(b, x));
     };
-    for (int i = 0; i < n; ++i) refine(minima[i] % M, th[minima[i] / M]);
+    for (int i = 0; i < n; ++i) {  // a near arm's sweep is the nominal arm's: polished first
+      const int b = minima[i] % M;
+      const T centre = th[minima[i] / M];
+      refine(b, centre, near_ ? take(b, centre) : c[minima[i]]);
+    }
     // The seed's own held angle, every branch: a seed on the self-motion (the joints the arm
     // is at) is found there, even where its branch is out of the limits or missing at the
     // samples either side (beside a limit or a fold). The branch nearest there refined too.
@@ -364,7 +364,13 @@ template <typename Solver, typename T> class SewSearch {
       const T d = take(b, own);
       if (d < own_d) own_d = d, own_b = b;
     }
-    if (own_b >= 0) refine(own_b, own);
+    // Refined where the own angle is a minimum between its branch's values a step either side
+    // (each an answer as it is); where one is lower the least is beyond it.
+    if (own_b < 0) return out;
+    bool bracketed = true;
+    for (const T end : {own - step, own + step})
+      if (bracketed && (cyclic || (end >= lo && end <= hi))) bracketed = !(take(own_b, end) < own_d);
+    if (bracketed) refine(own_b, own, own_d);
     return out;
   }
 
@@ -646,11 +652,11 @@ template <typename Solver, typename T> class SewSearch {
     Eigen::Matrix<T, 7, 7> A;
     Eigen::Matrix<T, 6, 6> J;
     for (int it = 0; it < o_.polish_steps; ++it) {
-      jacobian(q, A);
+      const Pose<T> X = jacobian(q, A);
       for (int i = 0, c = 0; i < 7; ++i)
         if (i != lock_.joint) J.col(c++) = A.template block<6, 1>(0, i);
       Vec6<T> dq;
-      PivotedLU<T, 6>(J).solve(pose_rhs(job, fwdkin(kin_, q)), dq);
+      PivotedLU<T, 6>(J).solve(pose_rhs(job, X), dq);
       for (int i = 0, c = 0; i < 7; ++i)
         if (i != lock_.joint) q[i] += dq[c++];
       if (!q.allFinite()) return false;
@@ -664,12 +670,11 @@ template <typename Solver, typename T> class SewSearch {
     using M7 = Eigen::Matrix<T, 7, 7>;
     const T dq = T(o_.polish_dq);
     for (int it = 0; it < o_.polish_steps; ++it) {
-      const Pose<T> X = fwdkin(kin_, q);
+      M7 A;
+      const Pose<T> X = jacobian(q, A);
       Q7 rhs;
       rhs.template head<6>() = pose_rhs(job, X);
       rhs[6] = -wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi);
-      M7 A;
-      jacobian(q, A);
       for (int k = 0; k < 7; ++k) {
         Q7 qp = q, qm = q;
         qp[k] += dq, qm[k] -= dq;
@@ -686,20 +691,24 @@ template <typename Solver, typename T> class SewSearch {
     return reaches(job, X) && std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.psi_tol);
   }
 
-  /// The geometric Jacobian's 6 rows (tool point velocity, angular velocity) into A's top.
-  void jacobian(const Q7& q, Eigen::Matrix<T, 7, 7>& A) const {
+  /// The geometric Jacobian's 6 rows (tool point velocity, angular velocity) into A's top,
+  /// and the pose at q: one walk down the chain, in fwdkin's arithmetic (the same bits as
+  /// fwdkin(kin_, q)), where a Newton step needs both.
+  Pose<T> jacobian(const Q7& q, Eigen::Matrix<T, 7, 7>& A) const {
+    const detail::JointCosSin<T, 7> cs(q);
     Mat3<T> R = Mat3<T>::Identity();
     Vec3<T> o = kin_.P.col(0);
     std::array<Vec3<T>, 7> h, p;
     for (int i = 0; i < 7; ++i) {
       h[i] = R * kin_.H.col(i), p[i] = o;
-      R = R * rot<T>(Vec3<T>(kin_.H.col(i)), q[i]);
-      o = o + R * kin_.P.col(i + 1);
+      rotate_right<T>(R, kin_.H.col(i), cs.c[i], cs.s[i]);
+      o += R * kin_.P.col(i + 1);
     }
     for (int i = 0; i < 7; ++i) {
       A.template block<3, 1>(0, i) = h[i].cross(o - p[i]);
       A.template block<3, 1>(3, i) = h[i];
     }
+    return {R * kin_.R_6T, o};
   }
 
   Solver solver_;

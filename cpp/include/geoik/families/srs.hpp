@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "geoik/axes.hpp"
+#include "geoik/brent.hpp"
 #include "geoik/families/spherical_wrist.hpp"
 #include "geoik/family.hpp"
 #include "geoik/kinematics.hpp"
@@ -304,12 +305,12 @@ template <typename T> class SRSSolver {
   /// weights times |dq|, each joint shifted by 2pi into the limits nearest the seed's; an
   /// exact solution always before a least-squares one), then the best `candidates` local
   /// minima and the branch nearest the seed at the seed's own psi refined side by side on
-  /// SIMD lanes by golden-section search on their branch within one sweep step either side
-  /// (iterations steps, each 0.618 as wide), and the sweep's own best kept should a
-  /// refinement do worse. No heap.
+  /// SIMD lanes by Brent's search on their branch within one sweep step either side (at
+  /// most `iterations` evaluations, to a bracket of 1.6e-11 rad), and the sweep's own best
+  /// kept should a refinement do worse. No heap.
   template <int K = 72>
   Closest closest(const T* R, const T* p, const Q& seed, const Eigen::Matrix<T, 7, 2>& limits,
-                  const Q& weights, int metric, int candidates = 3, int iterations = 48) const {
+                  const Q& weights, int metric, int candidates = 3, int iterations = 64) const {
     const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi, inf = std::numeric_limits<T>::infinity();
     const T penalty = T(1e6);  // least-squares rows after every exact one
     // Distance of q from the seed with each joint shifted into the limits; inf if none fits.
@@ -369,8 +370,9 @@ template <typename T> class SRSSolver {
     // (a seed on the self-motion, the joints the arm is at, is found there even where its
     // branch is out of the limits or missing at the samples either side). That branch at
     // that psi is an answer as it is.
-    std::array<T, 8 * K + 1> centres, branches;
-    for (int i = 0; i < n; ++i) centres[i] = psis[minima[i] / 8], branches[i] = T(minima[i] % 8);
+    std::array<T, 8 * K + 1> centres, branches, at_centre;
+    for (int i = 0; i < n; ++i)
+      centres[i] = psis[minima[i] / 8], branches[i] = T(minima[i] % 8), at_centre[i] = c[minima[i]];
     int n_cand = n;
     const T psi_seed = sew_angle(seed);
     if (std::isfinite(psi_seed)) {
@@ -385,13 +387,35 @@ template <typename T> class SRSSolver {
         if (d < out.distance)
           out.distance = d, out.q = shifted, out.is_ls = lso[b], out.branch = b, out.psi = psi_seed;
       }
-      if (b_seed >= 0) centres[n_cand] = psi_seed, branches[n_cand++] = T(b_seed);
+      // Refined only where psi_seed is a minimum between its branch's values a sweep step
+      // either side (each an answer as it is): where one is lower the least is beyond them,
+      // and the search would creep to that end by golden sections alone.
+      bool bracketed = b_seed >= 0;
+      for (const T end : {psi_seed - step, psi_seed + step}) {
+        if (!bracketed) break;
+        Q q;
+        bool ls_end;
+        solve_branch(R, p, end, b_seed, q, ls_end);
+        const T d = cost(q, ls_end, &shifted);
+        if (d < out.distance)
+          out.distance = d, out.q = shifted, out.is_ls = ls_end, out.branch = b_seed,
+          out.psi = lanes::wrap_to_pi(lanes::Pack<T, T>{end}).v;
+        bracketed = !(d < d_seed);
+      }
+      if (bracketed) centres[n_cand] = psi_seed, at_centre[n_cand] = d_seed, branches[n_cand++] = T(b_seed);
     }
-    // Golden-section search on the candidates W at a time, one candidate a SIMD lane (lanes
-    // past the candidates repeat the batch's first), each on its branch within a sweep step.
+    // Brent stops at a bracket of about 4 tol = 1.6e-11 rad, as 48 golden sections did. l2's
+    // distance is smooth in psi but where a joint leaves its limits (its least there is the
+    // edge, which psi to 1e-8 would miss by 1e-8 rad): parabolas, 32 evaluations a closest
+    // against golden sections' 50 (the iiwa 14, 300 poses); l1 and linf have kinks, where
+    // parabolas only slow golden sections down.
+    const T tol = T(4e-12);
+    // Brent's search (brent.hpp) on the candidates W at a time, one candidate a SIMD lane
+    // (lanes past the candidates repeat the batch's first), each on its branch within a sweep
+    // step of its centre, from the centre's value.
     using SIMD = lanes::Pack<T>;
     constexpr int W = SIMD::size;
-    alignas(64) std::array<T, W> a, z, x1, x2, f1, f2, xs, fs, br;
+    alignas(64) std::array<T, W> xs, fs, br;
     alignas(64) std::array<std::array<T, W>, 7> qs;
     alignas(64) std::array<T, W> lss;
     const lanes::PoseIn<T, typename SIMD::Packet> X = [&] {
@@ -414,29 +438,30 @@ template <typename T> class SRSSolver {
         fx[l] = cost(q, lss[l] != T(0), nullptr);
       }
     };
-    const T g = T(0.6180339887498949);
     for (int first = 0; first < n_cand; first += W) {
       const int m = std::min(W, n_cand - first);
+      std::array<Brent<T>, W> search;
+      std::array<bool, W> active;
       for (int l = 0; l < W; ++l) {
         const int i = first + (l < m ? l : 0);
         br[l] = branches[i];
-        a[l] = centres[i] - step, z[l] = centres[i] + step;
-        x1[l] = z[l] - g * (z[l] - a[l]), x2[l] = a[l] + g * (z[l] - a[l]);
+        search[l] = Brent<T>(centres[i] - step, centres[i] + step, centres[i], at_centre[i], tol,
+                             metric == 0);
       }
-      eval(x1, f1);
-      eval(x2, f2);
       for (int it = 0; it < iterations; ++it) {
+        bool any = false;
         for (int l = 0; l < W; ++l) {
-          if (f1[l] <= f2[l])
-            z[l] = x2[l], x2[l] = x1[l], f2[l] = f1[l], xs[l] = x1[l] = z[l] - g * (z[l] - a[l]);
-          else
-            a[l] = x1[l], x1[l] = x2[l], f1[l] = f2[l], xs[l] = x2[l] = a[l] + g * (z[l] - a[l]);
+          active[l] = search[l].propose(xs[l]);
+          if (!active[l]) xs[l] = search[l].x;
+          any = any || active[l];
         }
+        if (!any) break;
         eval(xs, fs);
-        for (int l = 0; l < W; ++l) (xs[l] == x1[l] ? f1[l] : f2[l]) = fs[l];
+        for (int l = 0; l < W; ++l)
+          if (active[l]) search[l].take(fs[l]);
       }
       for (int l = 0; l < m; ++l) {
-        const T x = f1[l] <= f2[l] ? x1[l] : x2[l];
+        const T x = search[l].x;
         Q q;
         bool ls_x;
         solve_branch(R, p, x, int(br[l]), q, ls_x);
