@@ -283,7 +283,8 @@ void BM_srs_ik_512(benchmark::State& state) {  // one pass of 8 lanes where AVX-
   });
 }
 // The nearest solution within the limits to a seed over the whole self-motion (SRSSolver::
-// closest: a 72-value psi sweep, then Brent's search on 3 local minima), the seed
+// closest: a 72-value psi sweep, bisected where it turns fast, then Brent's search on 3 local
+// minima, the dips and the seed's own psi), the seed
 // each pose's generating q moved by 0.3 rad on every joint.
 template <int K> void BM_srs_closest(benchmark::State& state) {
   const SRSProblems& P = srs_problems();

@@ -52,8 +52,9 @@ void BM_sew_search_panda(benchmark::State& state) {
     return o;
   });
 }
-// ik_closest over the whole self-motion: q7 within its limits at 72 samples, Brent's search
-// on the 3 best; the seed each pose's generating q moved by 0.3 rad on every joint.
+// ik_closest over the whole self-motion: q7 within its limits at 72 samples, bisected beside
+// folds and fast turns, Brent's search on the 3 best minima, the dips and the seed's own q7;
+// the seed each pose's generating q moved by 0.3 rad on every joint.
 void BM_sew_closest_panda(benchmark::State& state) {
   static const PandaProblems P;
   Eigen::Matrix<double, 7, 2> limits;

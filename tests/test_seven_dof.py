@@ -462,6 +462,67 @@ def test_ik_closest_of_a_search_arm_is_nearest_against_a_dense_sweep_of_q7(name,
         assert e_p.max() < 1e-12 and e_R.max() < 1e-12
 
 
+def _window_arm(robot, q, width):
+    """robot with joint 1's limits cut to what the branch through q sweeps over a window of
+    `width` rad of its redundancy parameter (psi on an SRS arm, q7 on the others) centred on
+    q's own: between two of ik_closest's 72 samples, none of which falls in it."""
+    if robot.family is not None:
+        centre = robot.sew_angle(q)
+        values = centre + np.linspace(-width / 2, width / 2, 101)
+        sol = robot.ik(np.broadcast_to(robot.fk(q)[0], (101, 3, 3)),
+                       np.broadcast_to(robot.fk(q)[1], (101, 3)), psi=values)
+        Q = sol.q
+    else:
+        R, p = robot.fk(q)
+        values = q[6] + np.linspace(-width / 2, width / 2, 101)
+        Q, _ = robot.end_lock.solve(np.broadcast_to(R, (101, 3, 3)), np.broadcast_to(p, (101, 3)), values,
+                                    exact=True)
+    b = np.nanargmax(-joint_gap(Q[50], q))  # the branch through q
+    q1 = Q[:, b, 0]
+    limits = robot.limits.copy()
+    limits[0] = [q1.min(), q1.max()]
+    return geoik.Robot(robot.kin, limits=limits, name=robot.name)
+
+
+def _sweep_distance(robot, R, p, seed, values):
+    """The nearest exact solution within the limits over a dense sweep of the redundancy
+    parameter (psi on an SRS arm, q7 on the others)."""
+    n = len(values)
+    if robot.family is not None:
+        sol = robot.ik(np.broadcast_to(R, (n, 3, 3)), np.broadcast_to(p, (n, 3)), psi=values)
+        Q, ok = sol.q, ~sol.is_ls
+    else:
+        Q, ok = robot.end_lock.solve(np.broadcast_to(R, (n, 3, 3)), np.broadcast_to(p, (n, 3)), values,
+                                     exact=True)
+    _, d = lim.nearest_distance(Q, seed, robot.limits)
+    return np.where(~ok | np.isnan(d), np.inf, d).min()
+
+
+@pytest.mark.parametrize("name", ["kuka_iiwa14", "franka_panda"])
+def test_ik_closest_finds_a_window_within_the_limits_narrower_than_its_sweep_step(name):
+    """Joint 1's limits cut to a 0.01 rad window of the redundancy parameter (a tenth of
+    the sweep's step): no sample of the sweep fits the limits, yet ik_closest finds the
+    window (its search follows the limit violation down into it) and is as near as a sweep of
+    20001 values, far from the seed's own parameter."""
+    base = geoik.robot(name)
+    rng = np.random.default_rng(35)
+    q = sample_q(base, 4, rng)
+    for i in range(4):
+        robot = _window_arm(base, q[i], 0.01)
+        R, p = robot.fk(q[i])
+        seed = q[i] + rng.choice([-1, 1], size=7) * 0.5  # its own parameter outside the window
+        seed[0] = q[i, 0]
+        best = robot.ik_closest(R, p, q_seed=seed)
+        lo, hi = (-np.pi, np.pi) if robot.family is not None else np.clip(robot.limits[6], -np.pi, np.pi)
+        d = _sweep_distance(robot, R, p, seed, np.linspace(lo, hi, 20001))
+        assert np.isfinite(d)  # the window holds solutions
+        assert best.distance <= d + 1e-12, (i, best.distance, d)
+        assert not best.is_ls
+        assert np.all((best.q >= robot.limits[:, 0] - 1e-11) & (best.q <= robot.limits[:, 1] + 1e-11))
+        e_p, e_R = pose_errors(robot, best.q[None], R, p)
+        assert e_p.max() < 1e-12 and e_R.max() < 1e-12
+
+
 def test_psi_search_one_pose_alone_and_in_a_stack_give_the_same_bits():
     robot = geoik.robot("franka_panda")
     q = sample_q(robot, 6, np.random.default_rng(33))

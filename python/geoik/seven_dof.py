@@ -386,14 +386,16 @@ class SevenDofRobot:
 
         SRS arms (in C++, geoik::SRSSolver::closest): psi is swept at 72 values, every
         branch's distance (each joint shifted by 2 pi into the limits nearest the seed's,
-        metric and weights as for the 6R ik_closest) computed, and the best 3 local minima
-        and the branch nearest the seed at the seed's own psi refined by Brent's search
-        (geoik/brent.hpp) on their branch within one sweep step either side;
+        metric and weights as for the 6R ik_closest) computed, each branch's intervals
+        bisected where its joints turn fast or its exact row ends (geoik/branch_sweep.hpp),
+        and the best 3 local minima, every dip out of the limits where a window within them
+        may lie, and the branch nearest the seed at the seed's own psi refined by Brent's
+        search (geoik/brent.hpp) on their branch between their neighbouring samples;
         the nearest exact solution wins, least-squares ones only where there is no exact one.
         Other 7R arms: the same over the angle of a lockable joint (ik_closest(...).
         locked_joint) within its limits: in C++ on the arms with psi by search (the Panda,
-        FR3 and xArm 7: sew_search.hpp's closest, 72 samples, Brent's search on the 3 best
-        and at the seed's own angle, on the xArm 7 each row they take polished on the arm; a pose it finds no exact
+        FR3 and xArm 7: sew_search.hpp's closest, 72 samples, the same bisection and
+        searches, on the xArm 7 each row they take polished on the arm; a pose it finds no exact
         solution for goes to the Python search), else in Python (the Gen3 and Rizon 4): sweep
         then REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each
         round 1/8 as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no

@@ -1,4 +1,5 @@
 // C++ tests of the geoik core, in float and double: exits non-zero on the first failure.
+#include <geoik/branch_sweep.hpp>
 #include <geoik/brent.hpp>
 #include <geoik/geoik.hpp>
 #include <geoik/quartic.hpp>
@@ -462,6 +463,56 @@ void test_brent() {
         x_edge - 0.2, n_edge);
 }
 
+// The 7R searches' sweep (branch_sweep.hpp) on one-joint branches: a fold placed within the
+// interval over 2^depth, a fast turn split until each part turns by at most tau, and a window
+// within the limits a tenth of the step wide, between two samples, found by a dip's search.
+void test_branch_sweep() {
+  using Vec1d = VecN<double, 1>;
+  using S = BranchSample<double, 1>;
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  std::array<S, 63> fine;
+  auto fold = [&](double x, S& s) { s = {x, Vec1d::Constant(x < 0.3 ? x : nan), x < 0.3, x < 0.3 ? x : inf}; };
+  const int n_fold = subdivide<double, 1>(S{0, Vec1d::Zero(), true, 0}, S{1, Vec1d::Constant(nan), false, inf},
+                                          10.0, 6, fold, fine.data());
+  double last_row = 0, first_none = 1;  // the samples either side of the fold
+  for (int i = 0; i < n_fold; ++i) {
+    if (fine[i].row) last_row = std::max(last_row, fine[i].x);
+    else first_none = std::min(first_none, fine[i].x);
+  }
+  CHECK(n_fold == 6 && last_row < 0.3 && first_none > 0.3 && first_none - last_row == 1.0 / 64,
+        "a fold: %d samples, bracketed by [%g, %g]", n_fold, last_row, first_none);
+  auto fast = [&](double x, S& s) { s = {x, Vec1d::Constant(10 * x), true, 0}; };
+  const int n_fast = subdivide<double, 1>(S{0, Vec1d::Zero(), true, 0}, S{1, Vec1d::Constant(10), true, 0}, 1.0, 6,
+                                          fast, fine.data());
+  bool even = true;  // 16 parts of 1/16, each turning 0.625 rad
+  for (int i = 0; i < n_fast; ++i) even = even && fine[i].x == (i + 1) / 16.0;
+  CHECK(n_fast == 15 && even, "a fast turn: %d samples", n_fast);
+  // q = x within [0.52, 0.53], samples 0.1 apart (0.5 and 0.6 either side, out of it).
+  const double outside = 10, seed = 0.9;
+  const Vec1d lower = Vec1d::Constant(0.52), upper = Vec1d::Constant(0.53);
+  const auto value = [&](double x) {
+    const Vec1d q = Vec1d::Constant(x);
+    const double v = limit_violation<double, 1>(q, lower, upper);
+    return v > 0 ? outside + v : std::abs(x - seed);
+  };
+  std::array<S, 11> coarse;
+  for (int k = 0; k <= 10; ++k) coarse[k] = {k / 10.0, Vec1d::Constant(k / 10.0), true, value(k / 10.0)};
+  auto line = [&](double x, S& s) { s = {x, Vec1d::Constant(x), true, value(x)}; };
+  SearchStarts<double, 64> minima, dips;
+  branch_starts<6>(coarse.data(), 11, false, 0.0, 0.25, outside, 0, line, minima, dips);
+  CHECK(minima.n == 0 && dips.n == 1 && dips.s[0].x == 0.5 && dips.s[0].lo == 0.4 && dips.s[0].hi == 0.6,
+        "the window's dip: %d minima, %d dips", minima.n, dips.n);
+  if (dips.n != 1) return;
+  const SearchStart<double> st = dips.s[0];
+  Brent<double> search(st.lo, st.hi, st.x, st.f, 4e-12, false);
+  double x;
+  for (int it = 0; it < 64 && !(search.fx >= outside && search.fx - outside > st.slope * (search.b - search.a)) &&
+                  search.propose(x); ++it)
+    search.take(value(x));
+  CHECK(std::abs(search.x - 0.53) <= 2e-11, "the window's nearest point to the seed: x - 0.53 = %g",
+        search.x - 0.53);
+}
+
 // A pose a half-turn away has no rotation axis in R_0T R^T - (R_0T R^T)^T: its error is pi,
 // never zero (a refinement would have called it converged).
 void test_half_turn_error() {
@@ -577,6 +628,7 @@ namespace geoik { void test_sew_search(); }  // test_sew_search.cpp
 
 int main() {
   test_closest();
+  test_branch_sweep();
   test_brent();
   test_half_turn_error();
   test_no_malloc<float>();

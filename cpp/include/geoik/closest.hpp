@@ -19,19 +19,69 @@ enum class JointMetric { l1, l2, linf };
 template <typename T, int N>
 bool nearest_shift(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>& lower,
                    const VecN<T, N>& upper, VecN<T, N>& shifted) {
-  const T two_pi = T(2) * pi<T>(), slack = T(1e-12);
+  // (times 1 / 2pi, not divided by 2pi, and std::min and max, which inline where fmin and
+  // fmax call libm: a 7R search takes this a thousand times a pose)
+  const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi, slack = T(1e-12);
   shifted = q;
   for (int j = 0; j < N; ++j) {
-    const T k_lo = std::ceil((lower[j] - q[j]) / two_pi - slack);  // -inf for an open side
-    const T k_hi = std::floor((upper[j] - q[j]) / two_pi + slack);
-    if (!(k_lo <= k_hi)) {
+    const T k_lo = std::ceil((lower[j] - q[j]) * inv_two_pi - slack);  // -inf for an open side
+    const T k_hi = std::floor((upper[j] - q[j]) * inv_two_pi + slack);
+    if (!(k_lo <= k_hi)) {  // (NaN q too: the bounds below are numbers)
       shifted = q;
       return false;
     }
-    const T k = std::fmin(std::fmax(std::nearbyint((seed[j] - q[j]) / two_pi), k_lo), k_hi);
+    const T k = std::min(std::max(std::nearbyint((seed[j] - q[j]) * inv_two_pi), k_lo), k_hi);
     shifted[j] = q[j] + two_pi * k;
   }
   return true;
+}
+
+/// How far q is outside the limits, each joint taken modulo 2 pi: the largest, over the
+/// joints, of the angle from q_j to the nearest point of [lower_j, upper_j] + 2 pi k; zero
+/// within them (up to nearest_shift's slack). A 7R search follows it along the redundancy
+/// parameter to find where a branch comes into the limits between two samples.
+template <typename T, int N>
+T limit_violation(const VecN<T, N>& q, const VecN<T, N>& lower, const VecN<T, N>& upper) {
+  const T two_pi = T(2) * pi<T>();
+  T v = T(0);
+  for (int j = 0; j < N; ++j) {
+    const T width = upper[j] - lower[j];
+    if (!(width < two_pi)) continue;  // a turn or more (or an open side): always within
+    const T x = q[j] - lower[j] - two_pi * std::floor((q[j] - lower[j]) * (T(1) / two_pi));  // [0, 2 pi)
+    if (x > width + T(1e-12) * two_pi) v = std::max(v, std::min(x - width, two_pi - x));
+  }
+  return v;
+}
+
+/// The largest joint turn between a and b, each difference taken within [-pi, pi] (by
+/// rounding: std::remainder is exact but ten times as slow, and a sweep takes thousands);
+/// NaN where a row is NaN.
+template <typename T, int N> T largest_turn(const VecN<T, N>& a, const VecN<T, N>& b) {
+  const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi;
+  T g = T(0);
+  for (int j = 0; j < N; ++j) {
+    const T d = std::abs(a[j] - b[j] - two_pi * std::nearbyint((a[j] - b[j]) * inv_two_pi));
+    g = d > g || d != d ? d : g;
+  }
+  return g;
+}
+
+/// An upper bound on the distance (joint_distance, any metric) from seed of any q within the
+/// limits shifted by nearest_shift: per joint the farther bound, or where a side is open
+/// 3 pi beyond the other's (the shift nearest the seed is within pi of it, or clamped by
+/// the closed side). Searches place least-squares and out-of-limits values above it.
+template <typename T, int N>
+T distance_bound(const VecN<T, N>& seed, const VecN<T, N>& lower, const VecN<T, N>& upper,
+                 const VecN<T, N>& w) {
+  T bound = T(1);
+  for (int j = 0; j < N; ++j) {
+    const bool lo = std::isfinite(lower[j]), hi = std::isfinite(upper[j]);
+    const T reach = lo && hi ? std::fmax(std::abs(seed[j] - lower[j]), std::abs(upper[j] - seed[j]))
+                             : T(3) * pi<T>() + (lo ? std::abs(seed[j] - lower[j]) : T(0)) +
+                                   (hi ? std::abs(upper[j] - seed[j]) : T(0));
+    bound += w[j] * reach;
+  }
+  return bound;
 }
 
 /// The distance of the joint move dq: sum, Euclidean norm or largest of |dq_j| w_j.
@@ -40,7 +90,7 @@ T joint_distance(const VecN<T, N>& dq, JointMetric metric, const VecN<T, N>& w) 
   T d = T(0);
   for (int j = 0; j < N; ++j) {
     const T m = std::abs(dq[j]) * w[j];
-    d = metric == JointMetric::l1 ? d + m : metric == JointMetric::l2 ? d + m * m : std::fmax(d, m);
+    d = metric == JointMetric::l1 ? d + m : metric == JointMetric::l2 ? d + m * m : std::max(d, m);
   }
   return metric == JointMetric::l2 ? std::sqrt(d) : d;
 }

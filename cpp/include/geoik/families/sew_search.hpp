@@ -29,6 +29,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geoik/branch_sweep.hpp"
 #include "geoik/brent.hpp"
 #include "geoik/closest.hpp"
 #include "geoik/families/srs.hpp"
@@ -253,7 +254,7 @@ template <typename Solver, typename T> class SewSearch {
     for (int i = 0; i < n_found && n < rows; ++i) {
       const Q7& q = found[order[i]];
       bool same = false;
-      for (int k = 0; k < n && !same; ++k) same = gap(q, Eigen::Map<const Q7>(Q_out + 7 * k)) <= T(o_.same_tol);
+      for (int k = 0; k < n && !same; ++k) same = largest_turn<T, 7>(q, Eigen::Map<const Q7>(Q_out + 7 * k)) <= T(o_.same_tol);
       if (same) continue;
       Eigen::Map<Q7>(Q_out + 7 * n) = q;
       is_ls[n++] = false;
@@ -277,19 +278,22 @@ template <typename Solver, typename T> class SewSearch {
   /// The solution within the limits (rows [lower, upper]) nearest the seed over the whole
   /// self-motion, searched over the held joint within its limits: K samples (one stack
   /// solve), every exact row's distance (closest.hpp: each joint shifted into the limits
-  /// nearest the seed's), then the best `candidates` local minima of each branch refined by
-  /// Brent's search (at most `iterations` evaluations) within one sample step either side,
-  /// as is the branch nearest the seed at the seed's own held angle, and the sweep's own best
-  /// kept should a refinement do worse. On a near-family held arm the sweep ranks the
-  /// nominal arm's rows (within the arm's gap of its own: enough to choose where to look)
-  /// and every row the searches take is polished on the arm (polish_held) before its
-  /// distance counts, so the answer is the arm's own solution. No heap.
+  /// nearest the seed's), each branch's intervals bisected where its joints turn fast or its
+  /// row ends (branch_sweep.hpp), then Brent's search (at most `iterations` evaluations) on
+  /// its branch between its neighbouring samples from: the best `candidates` (at most 64)
+  /// local minima, every dip (a window within the limits may lie beside it), and the branch
+  /// nearest the seed at the seed's own held angle. The sweep's own best is kept should a
+  /// refinement do worse. On a near-family held arm the sweep ranks the nominal arm's rows
+  /// (within the arm's gap of its own: enough to choose where to look) and every row the
+  /// searches take is polished on the arm (polish_held) before its distance counts, so the
+  /// answer is the arm's own solution. No heap.
   template <int K = 72>
   Choice closest(const T* R_in, const T* p_in, const Q7& seed, const Eigen::Matrix<T, 7, 2>& limits,
                  const Q7& weights, JointMetric metric, int candidates = 3, int iterations = 64) const {
     static_assert(K <= max_samples, "closest: at most max_samples samples");
-    const T inf = std::numeric_limits<T>::infinity();
-    Choice out{Q7::Constant(std::numeric_limits<T>::quiet_NaN()), -1, inf, std::numeric_limits<T>::quiet_NaN()};
+    using Sample = BranchSample<T, 7>;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    Choice out{Q7::Constant(nan), -1, inf, nan};
     const Job job{Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_in), Vec3<T>(p_in), T(0)};
     if (!job.R.allFinite() || !job.p.allFinite() || !seed.allFinite()) return out;
     const Q7 lower = limits.col(0), upper = limits.col(1);
@@ -297,9 +301,13 @@ template <typename Solver, typename T> class SewSearch {
     const T lo = std::max(lower[j], -pi<T>()), hi = std::min(upper[j], pi<T>());
     const bool cyclic = hi - lo >= T(2) * pi<T>() - T(1e-12);
     const T step = (hi - lo) / T(cyclic ? K : K - 1);
-    const auto cost = [&](const Q7& q, Q7* shifted) {
+    // The searches' value of a row: its distance from the seed, each joint shifted into the
+    // limits; a row out of the limits above every one within, by its limit_violation (which
+    // a search follows down into a window); inf for no row.
+    const T outside = distance_bound<T, 7>(seed, lower, upper, weights);
+    const auto value = [&](const Q7& q, Q7* shifted) {
       Q7 s;
-      if (!nearest_shift<T, 7>(q, seed, lower, upper, s)) return inf;
+      if (!nearest_shift<T, 7>(q, seed, lower, upper, s)) return outside + limit_violation<T, 7>(q, lower, upper);
       if (shifted) *shifted = s;
       return joint_distance<T, 7>(s - seed, metric, weights);
     };
@@ -308,52 +316,58 @@ template <typename Solver, typename T> class SewSearch {
     std::array<T, 6 * M * K> Q6;
     std::array<bool, M * K> ls;
     rows6(job, th.data(), K, Q6.data(), ls.data());
-    std::array<T, M * K> c;
+    std::array<Sample, M * K> c;  // i = M k + b
     int best = 0;
-    for (int k = 0; k < K; ++k)
-      for (int b = 0; b < M; ++b) {
-        Q7 q;
-        c[M * k + b] = assemble(Q6.data() + 6 * (M * k + b), ls[M * k + b], th[k], q) ? cost(q, nullptr) : inf;
-        if (c[M * k + b] < c[best]) best = M * k + b;
-      }
-    const auto take = [&](int b, T x) {  // branch b at x, if nearer than the answer so far
+    for (int i = 0; i < M * K; ++i) {
+      c[i].x = th[i / M];
+      c[i].row = assemble(Q6.data() + 6 * i, ls[i], th[i / M], c[i].q);
+      if (!c[i].row) c[i].q = Q7::Constant(nan);
+      c[i].f = c[i].row ? value(c[i].q, nullptr) : inf;
+      if (c[i].f < c[best].f) best = i;
+    }
+    const auto take = [&](int b, T x, Q7* q_out = nullptr) {  // branch b at x, the answer if nearer; its value
       T q6[6];
       bool ls;
       row6(job, b, x, q6, ls);
       Q7 q, shifted;
-      if (!assemble(q6, ls, x, q)) return inf;  // the row does not reach the pose
-      if (near_ && !polish_held(job, q)) return inf;
-      const T d = cost(q, &shifted);
-      if (d < out.distance) out = {shifted, b, d, x};
+      const bool row = assemble(q6, ls, x, q) && (!near_ || polish_held(job, q));
+      if (q_out) *q_out = row ? q : Q7::Constant(nan);
+      if (!row) return inf;  // the row does not reach the pose
+      const T d = value(q, &shifted);
+      if (d < outside && d < out.distance) out = {shifted, b, d, x};
       return d;
     };
-    if (c[best] < inf) take(best % M, th[best / M]);  // else only the seed's own q7 may fit
-    // The local minima of each branch along the sweep (cyclic where the range is a turn).
-    std::array<int, M * K> minima;
-    int count = 0;
-    for (int k = 0; k < K; ++k)
-      for (int b = 0; b < M; ++b) {
-        const T here = c[M * k + b];
-        const int kp = k > 0 ? k - 1 : cyclic ? K - 1 : -1, kn = k + 1 < K ? k + 1 : cyclic ? 0 : -1;
-        if (here < inf && (kp < 0 || here <= c[M * kp + b]) && (kn < 0 || here <= c[M * kn + b]))
-          minima[count++] = M * k + b;
-      }
-    const int n = std::min(candidates, count);
-    std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
-                      [&](int u, int v) { return c[u] < c[v]; });
-    // Brent within a step of centre, to a bracket of 1.6e-11 rad; parabolas for l2 alone
-    // (srs.hpp's closest says why).
-    const auto refine = [&](int b, T centre, T at_centre) {
-      T a = centre - step, z = centre + step, x;
-      if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
-      Brent<T> search(a, z, centre, at_centre, T(4e-12), metric == JointMetric::l2);
-      for (int it = 0; it < iterations && search.propose(x); ++it) search.take(take(b, x));
+    if (c[best].f < outside) take(best % M, th[best / M]);  // else only the seed's own q7 may fit
+    // Each branch's search starts, its intervals bisected where needed (every fine sample an
+    // answer as it is).
+    SearchStarts<T, 64> minima, dips;
+    int eval_b = 0;
+    const auto eval = [&](T x, Sample& s) {
+      s.x = x;
+      s.f = take(eval_b, x, &s.q);
+      s.row = s.q.allFinite();
     };
-    for (int i = 0; i < n; ++i) {  // a near arm's sweep is the nominal arm's: polished first
-      const int b = minima[i] % M;
-      const T centre = th[minima[i] / M];
-      refine(b, centre, near_ ? take(b, centre) : c[minima[i]]);
+    std::array<Sample, K> coarse;
+    for (int b = 0; b < M; ++b) {
+      eval_b = b;
+      for (int k = 0; k < K; ++k) coarse[k] = c[M * k + b];
+      branch_starts<sweep_depth>(coarse.data(), K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima, dips);
     }
+    minima.keep_best(candidates);
+    // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2
+    // alone (srs.hpp's closest says why). A dip's search stops where its violation exceeds
+    // its slope bound times its bracket: the least violation there is above zero.
+    const auto refine = [&](const SearchStart<T>& st) {  // a near arm's start polished first
+      Brent<T> search(st.lo, st.hi, st.x, near_ ? take(st.b, st.x) : st.f, T(4e-12), metric == JointMetric::l2);
+      T x;
+      for (int it = 0; it < iterations; ++it) {
+        if (search.fx >= outside && search.fx - outside > st.slope * (search.b - search.a)) break;
+        if (!search.propose(x)) break;
+        search.take(take(st.b, x));
+      }
+    };
+    for (int i = 0; i < minima.n; ++i) refine(minima.s[i]);
+    for (int i = 0; i < dips.n; ++i) refine(dips.s[i]);
     // The seed's own held angle, every branch: a seed on the self-motion (the joints the arm
     // is at) is found there, even where its branch is out of the limits or missing at the
     // samples either side (beside a limit or a fold). The branch nearest there refined too.
@@ -362,7 +376,7 @@ template <typename Solver, typename T> class SewSearch {
     T own_d = inf;
     for (int b = 0; b < M; ++b) {
       const T d = take(b, own);
-      if (d < own_d) own_d = d, own_b = b;
+      if (d < outside && d < own_d) own_d = d, own_b = b;
     }
     // Refined where the own angle is a minimum between its branch's values a step either side
     // (each an answer as it is); where one is lower the least is beyond it.
@@ -370,7 +384,9 @@ template <typename Solver, typename T> class SewSearch {
     bool bracketed = true;
     for (const T end : {own - step, own + step})
       if (bracketed && (cyclic || (end >= lo && end <= hi))) bracketed = !(take(own_b, end) < own_d);
-    if (bracketed) refine(own_b, own, own_d);
+    T a = own - step, z = own + step;
+    if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
+    if (bracketed) refine({a, z, own, own_d, inf, own_b});
     return out;
   }
 
@@ -396,11 +412,6 @@ template <typename Solver, typename T> class SewSearch {
   static T wrap(T a) {
     a = std::fmod(a + pi<T>(), T(2) * pi<T>());
     return (a < T(0) ? a + T(2) * pi<T>() : a) - pi<T>();
-  }
-  static T gap(const Q7& a, const Q7& b) {
-    T g = 0;
-    for (int k = 0; k < 7; ++k) g = std::max(g, std::abs(wrap(a[k] - b[k])));
-    return g;
   }
 
   /// The 7R joint vector of a held-arm row q6 at theta; false where it does not reach.

@@ -18,7 +18,9 @@
 #include <type_traits>
 
 #include "geoik/axes.hpp"
+#include "geoik/branch_sweep.hpp"
 #include "geoik/brent.hpp"
+#include "geoik/closest.hpp"
 #include "geoik/families/spherical_wrist.hpp"
 #include "geoik/family.hpp"
 #include "geoik/kinematics.hpp"
@@ -303,32 +305,42 @@ template <typename T> class SRSSolver {
   /// The solution within the limits (rows [lower, upper]) nearest the seed over every psi:
   /// psi swept at K values over a turn, each branch's distance (metric 0 l2, 1 l1, 2 linf of
   /// weights times |dq|, each joint shifted by 2pi into the limits nearest the seed's; an
-  /// exact solution always before a least-squares one), then the best `candidates` local
-  /// minima and the branch nearest the seed at the seed's own psi refined side by side on
-  /// SIMD lanes by Brent's search on their branch within one sweep step either side (at
-  /// most `iterations` evaluations, to a bracket of 1.6e-11 rad), and the sweep's own best
-  /// kept should a refinement do worse. No heap.
+  /// exact solution always before a least-squares one), each branch's intervals bisected
+  /// where its joints turn fast or its exact row ends (branch_sweep.hpp), then refined side
+  /// by side on SIMD lanes by Brent's search on their branch between their neighbouring
+  /// samples (at most `iterations` evaluations, to a bracket of 1.6e-11 rad): the best
+  /// `candidates` (at most 64) local minima, every dip (a window within the limits may lie
+  /// beside it), and the branch nearest the seed at the seed's own psi. The sweep's own best
+  /// is kept should a refinement do worse. No heap.
   template <int K = 72>
   Closest closest(const T* R, const T* p, const Q& seed, const Eigen::Matrix<T, 7, 2>& limits,
                   const Q& weights, int metric, int candidates = 3, int iterations = 64) const {
-    const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi, inf = std::numeric_limits<T>::infinity();
-    const T penalty = T(1e6);  // least-squares rows after every exact one
-    // Distance of q from the seed with each joint shifted into the limits; inf if none fits.
-    const auto cost = [&](const Q& q, bool ls, Q* shifted) {
-      T d = T(0);
-      Q out;
-      for (int j = 0; j < 7; ++j) {
-        const T k_lo = std::ceil((limits(j, 0) - q[j]) * inv_two_pi - T(1e-12));
-        const T k_hi = std::floor((limits(j, 1) - q[j]) * inv_two_pi + T(1e-12));
-        if (!(k_lo <= k_hi)) return inf;  // also NaN rows
-        const T k = std::min(std::max(std::round((seed[j] - q[j]) * inv_two_pi), k_lo), k_hi);
-        out[j] = q[j] + two_pi * k;
-        const T m = weights[j] * std::abs(out[j] - seed[j]);
-        d = metric == 1 ? d + m : metric == 2 ? std::max(d, m) : d + m * m;
-      }
-      if (shifted) *shifted = out;
-      return (metric == 0 ? std::sqrt(d) : d) + (ls ? penalty : T(0));
+    using One = lanes::Pack<T, T>;
+    using Sample = BranchSample<T, 7>;
+    const T inf = std::numeric_limits<T>::infinity(), two_pi = T(2) * pi<T>();
+    const Q lower = limits.col(0), upper = limits.col(1);
+    const JointMetric m = metric == 1 ? JointMetric::l1 : metric == 2 ? JointMetric::linf : JointMetric::l2;
+    // The searches' value of a row: its distance from the seed, each joint shifted into the
+    // limits; a least-squares row's above every exact one's; an exact row out of the limits
+    // above both, by its limit_violation (which a search follows down into a window); inf
+    // for no row.
+    const T penalty = distance_bound<T, 7>(seed, lower, upper, weights), outside = T(2) * penalty;
+    const auto value = [&](const Q& q, bool ls, Q* shifted) {
+      Q s;
+      if (!q.allFinite()) return inf;
+      if (!nearest_shift<T, 7>(q, seed, lower, upper, s))
+        return ls ? inf : outside + limit_violation<T, 7>(q, lower, upper);
+      if (shifted) *shifted = s;
+      return joint_distance<T, 7>(s - seed, m, weights) + (ls ? penalty : T(0));
     };
+    Closest out{Q::Constant(std::numeric_limits<T>::quiet_NaN()), true, -1, inf, std::numeric_limits<T>::quiet_NaN()};
+    const auto offer = [&](const Q& q, bool ls, int b, T psi) {  // the answer, if nearer; q's value
+      Q s;
+      const T d = value(q, ls, &s);
+      if (d < outside && d < out.distance) out = {s, ls, b, d, lanes::wrap_to_pi(One{psi}).v};
+      return d;
+    };
+    // The sweep, one stack solve.
     std::array<T, 9 * K> Rs;
     std::array<T, 3 * K> ps;
     std::array<T, K> psis;
@@ -341,39 +353,43 @@ template <typename T> class SRSSolver {
     std::array<T, 56 * K> Qs;
     std::array<bool, 8 * K> ls;
     solve(K, Rs.data(), ps.data(), psis.data(), Qs.data(), ls.data());
+    const auto row = [&](int i) { return Q(Eigen::Map<const Q>(Qs.data() + 7 * i)); };  // i = 8 k + b
+    int best = 0;
     std::array<T, 8 * K> c;
-    int best_k = 0, best_b = 0;
-    for (int k = 0; k < K; ++k)
-      for (int b = 0; b < 8; ++b) {
-        c[8 * k + b] = cost(Eigen::Map<const Q>(Qs.data() + 56 * k + 7 * b), ls[8 * k + b], nullptr);
-        if (c[8 * k + b] < c[8 * best_k + best_b]) best_k = k, best_b = b;
-      }
-    Closest out{Q::Constant(std::numeric_limits<T>::quiet_NaN()), true, -1, inf, std::numeric_limits<T>::quiet_NaN()};
-    Q shifted;
-    if (c[8 * best_k + best_b] < inf) {  // else only the seed's own psi below may fit
-      out.distance = cost(Eigen::Map<const Q>(Qs.data() + 56 * best_k + 7 * best_b), ls[8 * best_k + best_b], &shifted);
-      out.q = shifted, out.is_ls = ls[8 * best_k + best_b], out.branch = best_b, out.psi = psis[best_k];
+    for (int i = 0; i < 8 * K; ++i) {
+      c[i] = value(row(i), ls[i], nullptr);
+      if (c[i] < c[best]) best = i;
     }
-    // The local minima of each branch along the (cyclic) sweep, best first.
-    std::array<int, 8 * K> minima;
-    int count = 0;
-    for (int k = 0; k < K; ++k)
-      for (int b = 0; b < 8; ++b) {
-        const T here = c[8 * k + b];
-        if (here < inf && here <= c[8 * ((k + K - 1) % K) + b] && here <= c[8 * ((k + 1) % K) + b])
-          minima[count++] = 8 * k + b;
+    if (c[best] < outside) offer(row(best), ls[best], best % 8, psis[best / 8]);
+    // Each branch's search starts, its intervals bisected where needed (every fine sample an
+    // answer as it is).
+    SearchStarts<T, 64> minima, dips;
+    int eval_b = 0;
+    const auto eval = [&](T x, Sample& s) {
+      Q q;
+      bool ls_x;
+      solve_branch(R, p, x, eval_b, q, ls_x);
+      s = {x, q, !ls_x && q.allFinite(), offer(q, ls_x, eval_b, x)};
+    };
+    std::array<Sample, K> coarse;
+    for (int b = 0; b < 8; ++b) {
+      for (int k = 0; k < K; ++k) {
+        const int i = 8 * k + b;
+        coarse[k] = {psis[k], row(i), !ls[i] && row(i).allFinite(), c[i]};
       }
-    const int n = std::min(candidates, count);
-    std::partial_sort(minima.begin(), minima.begin() + n, minima.begin() + count,
-                      [&](int u, int v) { return c[u] < c[v]; });
-    // The candidates: those minima, and the branch nearest the seed at the seed's own psi
-    // (a seed on the self-motion, the joints the arm is at, is found there even where its
-    // branch is out of the limits or missing at the samples either side). That branch at
-    // that psi is an answer as it is.
-    std::array<T, 8 * K + 1> centres, branches, at_centre;
-    for (int i = 0; i < n; ++i)
-      centres[i] = psis[minima[i] / 8], branches[i] = T(minima[i] % 8), at_centre[i] = c[minima[i]];
-    int n_cand = n;
+      eval_b = b;
+      branch_starts<sweep_depth>(coarse.data(), K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips);
+    }
+    minima.keep_best(candidates);
+    std::array<SearchStart<T>, 129> starts;
+    int n_cand = 0;
+    for (int i = 0; i < minima.n; ++i) starts[n_cand++] = minima.s[i];
+    for (int i = 0; i < dips.n; ++i) starts[n_cand++] = dips.s[i];
+    // The seed's own psi, every branch (a seed on the self-motion, the joints the arm is at,
+    // is found there even where its branch is out of the limits or missing at the samples
+    // either side), and the nearest branch refined there where psi_seed is a minimum between
+    // its values a sweep step either side (each an answer as it is): where one is lower the
+    // least is beyond it, and the search would creep to that end by golden sections alone.
     const T psi_seed = sew_angle(seed);
     if (std::isfinite(psi_seed)) {
       std::array<T, 56> Qo;
@@ -382,27 +398,18 @@ template <typename T> class SRSSolver {
       int b_seed = -1;
       T d_seed = inf;
       for (int b = 0; b < 8; ++b) {
-        const T d = cost(Eigen::Map<const Q>(Qo.data() + 7 * b), lso[b], &shifted);
-        if (d < d_seed) d_seed = d, b_seed = b;
-        if (d < out.distance)
-          out.distance = d, out.q = shifted, out.is_ls = lso[b], out.branch = b, out.psi = psi_seed;
+        const T d = offer(Eigen::Map<const Q>(Qo.data() + 7 * b), lso[b], b, psi_seed);
+        if (d < outside && d < d_seed) d_seed = d, b_seed = b;
       }
-      // Refined only where psi_seed is a minimum between its branch's values a sweep step
-      // either side (each an answer as it is): where one is lower the least is beyond them,
-      // and the search would creep to that end by golden sections alone.
       bool bracketed = b_seed >= 0;
       for (const T end : {psi_seed - step, psi_seed + step}) {
         if (!bracketed) break;
         Q q;
         bool ls_end;
         solve_branch(R, p, end, b_seed, q, ls_end);
-        const T d = cost(q, ls_end, &shifted);
-        if (d < out.distance)
-          out.distance = d, out.q = shifted, out.is_ls = ls_end, out.branch = b_seed,
-          out.psi = lanes::wrap_to_pi(lanes::Pack<T, T>{end}).v;
-        bracketed = !(d < d_seed);
+        bracketed = !(offer(q, ls_end, b_seed, end) < d_seed);
       }
-      if (bracketed) centres[n_cand] = psi_seed, at_centre[n_cand] = d_seed, branches[n_cand++] = T(b_seed);
+      if (bracketed) starts[n_cand++] = {psi_seed - step, psi_seed + step, psi_seed, d_seed, inf, b_seed};
     }
     // Brent stops at a bracket of about 4 tol = 1.6e-11 rad, as 48 golden sections did. l2's
     // distance is smooth in psi but where a joint leaves its limits (its least there is the
@@ -410,9 +417,10 @@ template <typename T> class SRSSolver {
     // against golden sections' 50 (the iiwa 14, 300 poses); l1 and linf have kinks, where
     // parabolas only slow golden sections down.
     const T tol = T(4e-12);
-    // Brent's search (brent.hpp) on the candidates W at a time, one candidate a SIMD lane
-    // (lanes past the candidates repeat the batch's first), each on its branch within a sweep
-    // step of its centre, from the centre's value.
+    // Brent's search (brent.hpp) on the starts W at a time, one a SIMD lane (lanes past the
+    // starts repeat the batch's first), each on its branch within its bracket, from its
+    // sample's value. A dip's search stops where its violation exceeds its slope bound times
+    // its bracket: the least violation there is above zero.
     using SIMD = lanes::Pack<T>;
     constexpr int W = SIMD::size;
     alignas(64) std::array<T, W> xs, fs, br;
@@ -425,7 +433,7 @@ template <typename T> class SRSSolver {
       Y.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
       return Y;
     }();
-    const auto eval = [&](const std::array<T, W>& x, std::array<T, W>& fx) {  // fx = cost at x
+    const auto eval_lanes = [&](const std::array<T, W>& x, std::array<T, W>& fx) {  // fx = value at x
       std::array<lanes::CS<T, typename SIMD::Packet>, 1> cs;
       lanes::sincos_lanes<T, typename SIMD::Packet, 1>({SIMD::load(x.data())}, cs);
       lanes::SolutionsOut<T, typename SIMD::Packet, 1, 7> o;
@@ -435,41 +443,39 @@ template <typename T> class SRSSolver {
       for (int l = 0; l < W; ++l) {
         Q q;
         for (int j = 0; j < 7; ++j) q[j] = qs[j][l];
-        fx[l] = cost(q, lss[l] != T(0), nullptr);
+        fx[l] = value(q, lss[l] != T(0), nullptr);
       }
     };
     for (int first = 0; first < n_cand; first += W) {
-      const int m = std::min(W, n_cand - first);
+      const int used = std::min(W, n_cand - first);
       std::array<Brent<T>, W> search;
-      std::array<bool, W> active;
+      std::array<T, W> bound;
       for (int l = 0; l < W; ++l) {
-        const int i = first + (l < m ? l : 0);
-        br[l] = branches[i];
-        search[l] = Brent<T>(centres[i] - step, centres[i] + step, centres[i], at_centre[i], tol,
-                             metric == 0);
+        const SearchStart<T>& st = starts[first + (l < used ? l : 0)];
+        br[l] = T(st.b), bound[l] = st.slope;
+        search[l] = Brent<T>(st.lo, st.hi, st.x, st.f, tol, metric == 0);
       }
+      std::array<bool, W> active;
       for (int it = 0; it < iterations; ++it) {
         bool any = false;
         for (int l = 0; l < W; ++l) {
-          active[l] = search[l].propose(xs[l]);
-          if (!active[l]) xs[l] = search[l].x;
+          const Brent<T>& s = search[l];
+          const bool hopeless = s.fx >= outside && s.fx - outside > bound[l] * (s.b - s.a);
+          active[l] = !hopeless && search[l].propose(xs[l]);
+          if (!active[l]) xs[l] = s.x;
           any = any || active[l];
         }
         if (!any) break;
-        eval(xs, fs);
+        eval_lanes(xs, fs);
         for (int l = 0; l < W; ++l)
           if (active[l]) search[l].take(fs[l]);
       }
-      for (int l = 0; l < m; ++l) {
-        const T x = search[l].x;
+      for (int l = 0; l < used; ++l) {
+        if (!(search[l].fx < outside)) continue;  // a dip with no window found
         Q q;
         bool ls_x;
-        solve_branch(R, p, x, int(br[l]), q, ls_x);
-        const T d = cost(q, ls_x, &shifted);
-        if (d < out.distance) {
-          out.distance = d, out.q = shifted, out.is_ls = ls_x, out.branch = int(br[l]);
-          out.psi = lanes::wrap_to_pi(lanes::Pack<T, T>{x}).v;
-        }
+        solve_branch(R, p, search[l].x, int(br[l]), q, ls_x);
+        offer(q, ls_x, int(br[l]), search[l].x);
       }
     }
     if (out.is_ls) out.distance -= penalty;

@@ -1,0 +1,151 @@
+/// The sweep behind a 7R arm's ik_closest: a branch's solutions sampled along the redundancy
+/// parameter x (psi, or a held joint's angle), then the points where a search for the nearest
+/// solution within the limits must start.
+///
+/// A sweep step apart, samples can hide what lies between: next to a fold (where two branches
+/// meet and the row ends) and next to a singularity of the held arm the joints turn fast, and
+/// a branch can come into the limits and leave them again between two samples. So an
+/// interval whose ends differ in having a row, or whose joints turn by more than `tau`
+/// between them, is bisected, to `depth` levels (a fold is then placed within a step over
+/// 2^depth). Among the samples, coarse and fine, each branch's
+///   minima  samples within the limits no farther from the seed than their neighbours;
+///   dips    samples outside the limits no farther outside than their neighbours, where the
+///           joints turn enough to a neighbour to reach into the limits (the violation at
+///           most twice the largest turn): a window within the limits may lie between;
+/// become candidates: the search brackets each between its neighbours.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "geoik/closest.hpp"
+#include "geoik/types.hpp"
+
+namespace geoik {
+
+/// The bisection's defaults: a joint turn of 0.25 rad between neighbouring samples (three
+/// sweep steps of 72 a turn) splits an interval, to 6 levels (a step over 64).
+constexpr int sweep_depth = 6;
+constexpr double sweep_turn = 0.25;
+
+/// One branch at one x: its joints, whether they are an exact solution (row), and the
+/// searches' value there (a distance within the limits, at least `outside` for an exact row
+/// beyond them, inf for none).
+template <typename T, int N> struct BranchSample {
+  T x;
+  VecN<T, N> q;
+  bool row;
+  T f;
+};
+
+/// Where a search starts: on branch b from x with value f, bracketed by [lo, hi]; a dip's
+/// search stops once its violation exceeds slope times its bracket (inf: never).
+template <typename T> struct SearchStart {
+  T lo, hi, x, f, slope;
+  int b;
+};
+
+/// The candidate the sample `here` makes between its neighbours `before` and `after` (either
+/// may be null: an end of a range that is not a turn): false if neither a minimum nor a dip.
+template <typename T, int N>
+bool search_start(const BranchSample<T, N>* before, const BranchSample<T, N>& here,
+                  const BranchSample<T, N>* after, int b, T outside, SearchStart<T>& s) {
+  const T inf = std::numeric_limits<T>::infinity();
+  if (!(here.f < inf) || (before && here.f > before->f) || (after && here.f > after->f)) return false;
+  s = {before ? before->x : here.x, after ? after->x : here.x, here.x, here.f, inf, b};
+  if (here.f < outside) return true;
+  T turn = T(0);  // the largest joint turn to a neighbour with a row
+  if (before && before->row) turn = std::max(turn, largest_turn<T, N>(here.q, before->q));
+  if (after && after->row) turn = std::max(turn, largest_turn<T, N>(here.q, after->q));
+  const T gap = std::max(here.x - s.lo, s.hi - here.x);
+  s.slope = T(2) * turn / gap;
+  return here.f - outside <= T(2) * turn;
+}
+
+/// The fine samples between a and z (exclusive, in order) into out, their count returned:
+/// `eval(x, sample)` gives a sample at x; an interval bisected while its ends differ in
+/// having a row or its joints turn by more than tau, to `depth` levels (out holds
+/// 2^depth - 1).
+template <typename T, int N, class Eval>
+int subdivide(const BranchSample<T, N>& a, const BranchSample<T, N>& z, T tau, int depth, Eval& eval,
+              BranchSample<T, N>* out) {
+  const bool split = a.row != z.row || (a.row && largest_turn<T, N>(a.q, z.q) > tau);
+  if (depth <= 0 || !split) return 0;
+  BranchSample<T, N> m;
+  eval(T(0.5) * (a.x + z.x), m);
+  const int left = subdivide(a, m, tau, depth - 1, eval, out);
+  out[left] = m;
+  return left + 1 + subdivide(m, z, tau, depth - 1, eval, out + left + 1);
+}
+
+/// Fixed room for search starts; once full, a start replaces the worst if it is better.
+template <typename T, int C> struct SearchStarts {
+  std::array<SearchStart<T>, C> s;
+  int n = 0;
+  void add(const SearchStart<T>& x) {
+    if (n < C) {
+      s[n++] = x;
+      return;
+    }
+    const auto worst = std::max_element(s.begin(), s.end(), [](const auto& u, const auto& v) { return u.f < v.f; });
+    if (x.f < worst->f) *worst = x;
+  }
+  void keep_best(int m) {  // the m lowest f first, the rest dropped
+    m = std::min(m, n);
+    std::partial_sort(s.begin(), s.begin() + m, s.begin() + n, [](const auto& u, const auto& v) { return u.f < v.f; });
+    n = m;
+  }
+};
+
+/// Every search start of branch b along a sweep: coarse[0..K-1] at increasing x (cyclic:
+/// x + period follows the last), each interval subdivided (subdivide, into `depth`
+/// levels), each sample tested against its neighbours in the refined order
+/// (search_start); minima into `minima`, dips into `dips`. eval as subdivide's.
+template <int depth, typename T, int N, class Eval, class Minima, class Dips>
+void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T period, T tau, T outside, int b,
+                   Eval& eval, Minima& minima, Dips& dips) {
+  using S = BranchSample<T, N>;
+  std::array<S, (1 << depth) - 1> fine, wrap_fine;
+  S before{}, here{};  // (copied before they are tested)
+  int seen = 0;
+  const auto next = [&](const S& s) {  // s follows here
+    SearchStart<T> start;
+    const bool test = seen > 1 || (seen == 1 && !cyclic);  // (cyclic: here precedes coarse[0])
+    if (test && search_start<T, N>(seen > 1 ? &before : nullptr, here, &s, b, outside, start))
+      (start.f < outside ? minima : dips).add(start);
+    before = here, here = s, ++seen;
+  };
+  int n_wrap = 0;
+  if (cyclic) {  // the interval from the last sample round to the first, which precedes it
+    S last = coarse[K - 1], first = coarse[0];
+    last.x -= period;
+    n_wrap = subdivide<T, N>(last, first, tau, depth, eval, wrap_fine.data());
+    here = n_wrap > 0 ? wrap_fine[n_wrap - 1] : last;
+    seen = 1;
+  }
+  for (int k = 0; k < K; ++k) {
+    next(coarse[k]);
+    if (k + 1 < K) {
+      const int n_fine = subdivide<T, N>(coarse[k], coarse[k + 1], tau, depth, eval, fine.data());
+      for (int i = 0; i < n_fine; ++i) next(fine[i]);
+    }
+  }
+  if (cyclic) {
+    for (int i = 0; i < n_wrap; ++i) {
+      S s = wrap_fine[i];
+      s.x += period;
+      next(s);
+    }
+    S first = coarse[0];
+    first.x += period;
+    next(first);
+  } else {
+    SearchStart<T> start;  // the last sample, an end of the range
+    if (search_start<T, N>(seen > 1 ? &before : nullptr, here, nullptr, b, outside, start))
+      (start.f < outside ? minima : dips).add(start);
+  }
+}
+
+}  // namespace geoik
