@@ -95,6 +95,20 @@ T joint_distance(const VecN<T, N>& dq, JointMetric metric, const VecN<T, N>& w) 
   return metric == JointMetric::l2 ? std::sqrt(d) : d;
 }
 
+/// A 7R search's value of a finite row q: its distance from seed (joint_distance) with each
+/// joint shifted into the limits (nearest_shift; the shifted row into *shifted), or where no
+/// shift fits, outside (above every distance: distance_bound) plus its limit_violation, which
+/// a search follows down into a window within the limits.
+template <typename T, int N>
+T limited_distance(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>& lower,
+                   const VecN<T, N>& upper, JointMetric metric, const VecN<T, N>& w, T outside,
+                   VecN<T, N>* shifted) {
+  VecN<T, N> s;
+  if (!nearest_shift<T, N>(q, seed, lower, upper, s)) return outside + limit_violation<T, N>(q, lower, upper);
+  if (shifted) *shifted = s;
+  return joint_distance<T, N>(s - seed, metric, w);
+}
+
 /// The choice among M solutions Q (rows, NaN rows hold none) of one pose: each shifted
 /// (nearest_shift), the one nearest the seed among the exact ones if any fits the limits,
 /// else among all; branch -1 and distance inf if none fits.

@@ -301,15 +301,10 @@ template <typename Solver, typename T> class SewSearch {
     const T lo = std::max(lower[j], -pi<T>()), hi = std::min(upper[j], pi<T>());
     const bool cyclic = hi - lo >= T(2) * pi<T>() - T(1e-12);
     const T step = (hi - lo) / T(cyclic ? K : K - 1);
-    // The searches' value of a row: its distance from the seed, each joint shifted into the
-    // limits; a row out of the limits above every one within, by its limit_violation (which
-    // a search follows down into a window); inf for no row.
+    // The searches' value of a row (closest.hpp's limited_distance); inf for no row.
     const T outside = distance_bound<T, 7>(seed, lower, upper, weights);
     const auto value = [&](const Q7& q, Q7* shifted) {
-      Q7 s;
-      if (!nearest_shift<T, 7>(q, seed, lower, upper, s)) return outside + limit_violation<T, 7>(q, lower, upper);
-      if (shifted) *shifted = s;
-      return joint_distance<T, 7>(s - seed, metric, weights);
+      return limited_distance<T, 7>(q, seed, lower, upper, metric, weights, outside, shifted);
     };
     std::array<T, K> th;
     for (int k = 0; k < K; ++k) th[k] = lo + step * T(k);

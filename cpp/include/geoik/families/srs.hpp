@@ -326,12 +326,9 @@ template <typename T> class SRSSolver {
     // for no row.
     const T penalty = distance_bound<T, 7>(seed, lower, upper, weights), outside = T(2) * penalty;
     const auto value = [&](const Q& q, bool ls, Q* shifted) {
-      Q s;
       if (!q.allFinite()) return inf;
-      if (!nearest_shift<T, 7>(q, seed, lower, upper, s))
-        return ls ? inf : outside + limit_violation<T, 7>(q, lower, upper);
-      if (shifted) *shifted = s;
-      return joint_distance<T, 7>(s - seed, m, weights) + (ls ? penalty : T(0));
+      const T d = limited_distance<T, 7>(q, seed, lower, upper, m, weights, outside, shifted);
+      return !ls ? d : d < outside ? d + penalty : inf;
     };
     Closest out{Q::Constant(std::numeric_limits<T>::quiet_NaN()), true, -1, inf, std::numeric_limits<T>::quiet_NaN()};
     const auto offer = [&](const Q& q, bool ls, int b, T psi) {  // the answer, if nearer; q's value
