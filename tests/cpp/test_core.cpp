@@ -506,8 +506,7 @@ void test_branch_sweep() {
   const SearchStart<double> st = dips.s[0];
   Brent<double> search(st.lo, st.hi, st.x, st.f, 4e-12, false);
   double x;
-  for (int it = 0; it < 64 && !(search.fx >= outside && search.fx - outside > st.slope * (search.b - search.a)) &&
-                  search.propose(x); ++it)
+  for (int it = 0; it < 64 && !dip_exhausted(search, st.slope, outside) && search.propose(x); ++it)
     search.take(value(x));
   CHECK(std::abs(search.x - 0.53) <= 2e-11, "the window's nearest point to the seed: x - 0.53 = %g",
         search.x - 0.53);

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geoik/brent.hpp"
 #include "geoik/closest.hpp"
 #include "geoik/types.hpp"
 
@@ -80,6 +81,13 @@ int subdivide(const BranchSample<T, N>& a, const BranchSample<T, N>& z, T tau, i
   return left + 1 + subdivide(m, z, tau, depth - 1, eval, out + left + 1);
 }
 
+/// Whether a dip's search (slope: its SearchStart's) can stop: its least violation so far,
+/// search.fx - outside, exceeds what the joints' turn rate allows over the bracket left, so
+/// no window lies in it.
+template <typename T> bool dip_exhausted(const Brent<T>& search, T slope, T outside) {
+  return search.fx >= outside && search.fx - outside > slope * (search.b - search.a);
+}
+
 /// Fixed room for search starts; once full, a start replaces the worst if it is better.
 template <typename T, int C> struct SearchStarts {
   std::array<SearchStart<T>, C> s;
@@ -110,11 +118,13 @@ void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T perio
   std::array<S, (1 << depth) - 1> fine, wrap_fine;
   S before{}, here{};  // (copied before they are tested)
   int seen = 0;
-  const auto next = [&](const S& s) {  // s follows here
+  const auto consider = [&](const S* after) {  // here, between before and after
     SearchStart<T> start;
-    const bool test = seen > 1 || (seen == 1 && !cyclic);  // (cyclic: here precedes coarse[0])
-    if (test && search_start<T, N>(seen > 1 ? &before : nullptr, here, &s, b, outside, start))
+    if (search_start<T, N>(seen > 1 ? &before : nullptr, here, after, b, outside, start))
       (start.f < outside ? minima : dips).add(start);
+  };
+  const auto next = [&](const S& s) {  // s follows here
+    if (seen > 1 || (seen == 1 && !cyclic)) consider(&s);  // (cyclic: here precedes coarse[0])
     before = here, here = s, ++seen;
   };
   int n_wrap = 0;
@@ -142,9 +152,7 @@ void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T perio
     first.x += period;
     next(first);
   } else {
-    SearchStart<T> start;  // the last sample, an end of the range
-    if (search_start<T, N>(seen > 1 ? &before : nullptr, here, nullptr, b, outside, start))
-      (start.f < outside ? minima : dips).add(start);
+    consider(nullptr);  // the last sample, an end of the range
   }
 }
 

@@ -48,7 +48,8 @@ T limit_violation(const VecN<T, N>& q, const VecN<T, N>& lower, const VecN<T, N>
     const T width = upper[j] - lower[j];
     if (!(width < two_pi)) continue;  // a turn or more (or an open side): always within
     const T x = q[j] - lower[j] - two_pi * std::floor((q[j] - lower[j]) * (T(1) / two_pi));  // [0, 2 pi)
-    if (x > width + T(1e-12) * two_pi) v = std::max(v, std::min(x - width, two_pi - x));
+    const T slack = T(1e-12) * two_pi;  // nearest_shift's, either side
+    if (x > width + slack && x < two_pi - slack) v = std::max(v, std::min(x - width, two_pi - x));
   }
   return v;
 }

@@ -356,8 +356,7 @@ template <typename Solver, typename T> class SewSearch {
       Brent<T> search(st.lo, st.hi, st.x, near_ ? take(st.b, st.x) : st.f, T(4e-12), metric == JointMetric::l2);
       T x;
       for (int it = 0; it < iterations; ++it) {
-        if (search.fx >= outside && search.fx - outside > st.slope * (search.b - search.a)) break;
-        if (!search.propose(x)) break;
+        if (dip_exhausted(search, st.slope, outside) || !search.propose(x)) break;
         search.take(take(st.b, x));
       }
     };

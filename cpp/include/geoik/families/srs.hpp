@@ -456,10 +456,8 @@ template <typename T> class SRSSolver {
       for (int it = 0; it < iterations; ++it) {
         bool any = false;
         for (int l = 0; l < W; ++l) {
-          const Brent<T>& s = search[l];
-          const bool hopeless = s.fx >= outside && s.fx - outside > bound[l] * (s.b - s.a);
-          active[l] = !hopeless && search[l].propose(xs[l]);
-          if (!active[l]) xs[l] = s.x;
+          active[l] = !dip_exhausted(search[l], bound[l], outside) && search[l].propose(xs[l]);
+          if (!active[l]) xs[l] = search[l].x;
           any = any || active[l];
         }
         if (!any) break;
