@@ -264,3 +264,47 @@ def test_evaluate_writes_report_and_plots(tmp_path, capsys):
     for png in ("accuracy.png", "timing.png", "path.png"):
         image = image_module.imread(tmp_path / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400
+
+
+def test_evaluate_a_seven_joint_arm(tmp_path, capsys):
+    """geoik evaluate --robot kuka_iiwa14: every solution from each q's own SEW angle and
+    with a joint locked, the sampled family and ik_closest against a dense sweep, all judged
+    by geoik's FK, beside EAIK (the joint fixed) and ssik (its sampled family)."""
+    robot = geoik.robot("kuka_iiwa14")
+    assert cli.main(["evaluate", "--robot", "kuka_iiwa14", "--n", "300", "--out", str(tmp_path),
+                     "--bench", _bench(), "--bench-repetitions", "1",
+                     "--bench-min-time", "0.01"]) == 0
+    printed = capsys.readouterr().out
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert res["missing_peers"] == {}, f"{res['missing_peers']}: {SETUP}"
+    assert set(res["solvers"]) == {"geoik", "EAIK", "ssik"}
+    assert all(e < 1e-9 for e in res["mapping_error"].values()), res["mapping_error"]
+    tol = 1e-12 * max(robot.size, 1.0)
+    for kind in ("stereographic", "conventional"):
+        a = res["psi"][kind]
+        assert a["success"] == 1.0 and a["wrong"] == 0 and a["nan"] == 0, kind
+        assert a["rows_per_pose"] == a["exact_per_pose"] == 8.0  # all 8, none flagged
+        assert a["position"]["max"] < tol and a["orientation"]["max"] < 1e-12
+    ours = res["locked"]["geoik"]
+    assert ours["success"] == 1.0 and ours["wrong"] == 0 and ours["nan"] == 0
+    assert ours["position"]["max"] < tol
+    assert res["locked"]["EAIK"]["rows_per_pose"] > 0  # judged like ours
+    family = res["family"]
+    assert family["geoik"]["wrong"] == 0 and family["geoik"]["exact_per_pose"] > 0
+    assert family["ssik"]["rows_per_pose"] > 0
+    # The generating q's branch lies within the limits, so each pose has an answer; none is
+    # farther from its seed than the sweep's best.
+    c = res["closest"]
+    assert c["poses"] == 10 and c["missed"] == 0 and c["none"] == 0 and c["least_squares"] == 0
+    rows = res["timing_python"]["rows"]
+    assert all(r["ns"] > 0 for r in rows) and rows[0]["call"].startswith("UR5e")
+    peers_rows = {r["solver"]: r for r in rows if r["solver"] != "geoik"}
+    assert set(peers_rows) == {"EAIK", "ssik"}
+    assert all(r["over_geoik"] > 0 for r in peers_rows.values())
+    assert res["timing_cpp"]["ns"]["BM_srs_ik"] > 0
+    assert res["timing_cpp"]["ns"]["BM_ur_ik<double>"] > 0
+    report = (tmp_path / "report.md").read_text()
+    assert report == printed.split("Wrote ")[0].rstrip("\n") + "\n"
+    for section in ("## Every solution for the SEW angle", "## Joint 7 locked at 0.3 rad",
+                    "## The sampled self-motion", "## Nearest to a seed", "## Timing"):
+        assert section in report, section

@@ -229,6 +229,7 @@ class _Chain:
     def __init__(self, name):
         chain = load_chain(urdf_path(name))
         self.name, self.kin = name, Kinematics(chain.H, chain.P, chain.R_nT)
+        self.dof = self.kin.H.shape[1]
 
     def fk(self, q):
         return fwdkin(self.kin, q)
@@ -238,11 +239,12 @@ def test_ssik_names_are_the_same_arms():
     # Every mapped name, today, also for the arms no geoik family solves yet: the fitted frames
     # leave the kinematics within 1e-9 (measured: 1e-14 on the URDF arms, 7e-10 on the URs).
     _installed("ssik")
-    assert set(peers.SSIK_ARMS) <= set(UR + URDF)
-    q = np.random.default_rng(9).uniform(-np.pi, np.pi, (50, 6))
+    assert set(peers.SSIK_ARMS) <= set(UR + URDF + geoik.robots(kind="urdf7"))
+    rng = np.random.default_rng(9)
     for name in peers.SSIK_ARMS:
-        peer = peers.SSIK(geoik.robot(name) if name in UR else _Chain(name))
-        assert peer.mapping_error(q) < 1e-9, name
+        robot = geoik.robot(name) if name in UR or name not in URDF else _Chain(name)
+        peer = peers.SSIK(robot)
+        assert peer.mapping_error(rng.uniform(-np.pi, np.pi, (50, robot.dof))) < 1e-9, name
     with pytest.raises(LookupError, match="ssik ships no arm"):
         peers.SSIK(_Chain("jaka_zu7"))
     other = _Chain("abb_irb120")

@@ -2,7 +2,10 @@
 
 geoik evaluate: the seed's evaluation for a preset (accuracy, singular and unreachable poses,
 timing) beside the other solvers that are installed and solve it; --out DIR writes a Markdown
-report, results.json and plots. --robot all: one row per preset (default 2,000 poses each).
+report, results.json and plots. --robot all: one row per 6-joint preset (default 2,000 poses
+each). A 7-joint preset (kuka_iiwa14, franka_panda, ...): every solution for the SEW angle and
+for a locked joint, the sampled self-motion, the nearest to a seed against a dense sweep, and
+their time (evaluation/seven.py; --out writes report.md and results.json).
 geoik reach, geoik place: a reachability map and a placement study (geoik.reach, on Dask).
 """
 
@@ -14,7 +17,7 @@ import time
 
 from ..presets import robots
 from ..reach import cli as reach_cli
-from . import evaluate, report
+from . import evaluate, report, seven
 
 
 class Progress:
@@ -72,8 +75,10 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     e = sub.add_parser("evaluate", help="accuracy, singularities, timing, peers")
-    e.add_argument("--robot", default="ur5e", choices=robots() + ["all"], metavar="NAME",
-                   help="a preset (geoik.robots()), or all: one row per preset (default ur5e)")
+    e.add_argument("--robot", default="ur5e", choices=robots() + robots(kind="urdf7") + ["all"],
+                   metavar="NAME", help="a preset (geoik.robots(), or a 7-joint one: "
+                   "geoik.robots(kind='urdf7')), or all: one row per 6-joint preset (default "
+                   "ur5e)")
     e.add_argument("--n", type=_positive, default=None, help="random joint vectors (default "
                    f"10,000; {evaluate.ALL_N:,} per arm with --robot all)")
     e.add_argument("--seed", type=int, default=0)
@@ -101,6 +106,14 @@ def main(argv=None):
             print("Wrote " + ", ".join(report.write_all(results, args.out).values()))
         return 0
     args.n = args.n or 10_000
+    if args.robot in robots(kind="urdf7"):
+        results = seven.evaluate7(args.robot, args.n, args.seed, args.bench,
+                                  args.bench_repetitions, args.bench_min_time, progress)
+        progress.close()
+        print(report.markdown7(results))
+        if args.out:
+            print("Wrote " + ", ".join(report.write7(results, args.out).values()))
+        return 0
     results, raw = evaluate.evaluate(args.robot, args.n, args.seed, args.bench,
                                      args.bench_repetitions, args.bench_min_time, progress)
     progress.close()

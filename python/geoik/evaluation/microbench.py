@@ -39,7 +39,12 @@ MEASURES = {
     "BM_srs_ik_512": "SRSSolver::solve<64>, the same on one pass of 512-bit lanes",
     "BM_srs_ik_stack": "SRSSolver::solve(n, ...) on a stack of 1024 iiwa 14 poses; per pose",
     "BM_srs_closest": "SRSSolver::closest, the solution within limits nearest a seed over the "
-                      "self-motion (psi sweep of K values, then golden section); K",
+                      "self-motion (psi sampled at K values, each branch bisected beside folds "
+                      "and fast turns, then Brent's search); K",
+    "BM_sew_search_panda": "SewSearch::solve, one Franka Panda pose and SEW angle: every "
+                           "solution, by a search over q7",
+    "BM_sew_closest_panda": "SewSearch::closest, the Panda's solution within limits nearest a "
+                            "seed over q7 (72 samples, bisection, Brent's search)",
     "BM_general_6r_ik": "General6R::solve, every solution of a random 6R arm (24x24 "
                         "eigenproblem, back-substitution, refinement); per pose",
 }

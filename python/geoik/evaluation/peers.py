@@ -22,11 +22,15 @@ kinematics. The mappings:
 - ssik, its prebuilt arms (`ssik.list_arms()`, one module each) for the presets SSIK_ARMS
   names: its base and tool frames are its source URDF's, so the adapter finds the fixed
   transforms B (its base in ours) and E (our tool in its tool frame) from both forward
-  kinematics at SSIK_FIT_Q (T_geoik = B T_ssik E, a hand-eye fit) and keeps the arm only when
-  its mapping error on SSIK_CHECK_Q is within SSIK_MATCH: the same joints and kinematics up
+  kinematics at ssik_fit_q (T_geoik = B T_ssik E, a hand-eye fit) and keeps the arm only when
+  its mapping error on ssik_check_q is within SSIK_MATCH: the same joints and kinematics up
   to the frames. It solves `solve(T, respect_limits=False, enumerate_windings=False)`: every
   branch once, the joint limits ignored as geoik's ik does. No least-squares answers (an
-  unreachable pose gets none) and no flags.
+  unreachable pose gets none) and no flags. On a 7-joint arm that call returns ssik's own
+  sampling of the self-motion (128 rows on the iiwa); SSIK(robot, respect_limits=True) keeps
+  the rows within the limits, as geoik's ik_all does.
+- EAIKLocked, EAIK on a 7-joint arm with one joint fixed when its robot is built (its
+  fixed_axes): the 6R arm left, decomposed by EAIK, for that one angle.
 `Peer.mapping_error(q)` measures each mapping: the largest difference between the peer's own
 forward kinematics, mapped back, and geoik's.
 
@@ -120,6 +124,26 @@ class EAIK(Peer):
     def fk(self, q):
         T = self._robot.fwdkin(np.asarray(q, dtype=float))
         return T[:3, :3] @ self.R_6T, T[:3, 3]
+
+
+class EAIKLocked(EAIK):
+    """EAIK on a 7R arm: its robot built with one joint fixed (EAIK's fixed_axes, what
+    `HPRobot(H, P, fixed_axes=[(joint, angle)])` builds), which it decomposes as a 6R arm; it
+    returns 7 joints, the fixed one at its angle."""
+
+    def __init__(self, robot, joint, angle):
+        Peer.__init__(self, robot)
+        from eaik.pybindings.EAIK import Robot
+        self._robot = Robot(robot.kin.H, robot.kin.P, np.eye(3), [(int(joint), float(angle))],
+                            True)
+        if not self._robot.has_known_decomposition():
+            raise LookupError(f"EAIK finds no decomposition of this arm with joint {joint} "
+                              "fixed")
+        self.native = self._robot.calculate_IK
+        self.call = f"Robot(H, P, I, [({joint}, {angle})]).calculate_IK(T)"
+
+    def results(self, s):
+        return np.asarray(s.Q, dtype=float).reshape(-1, 7), np.asarray(s.is_LS, dtype=bool)
 
 
 def _meet(kin, i, j):
@@ -245,11 +269,24 @@ SSIK_ARMS = {
     "kinova_gen3_lite": "gen3_lite_ik",  # (ssik's jaco2_ik is 8.1e-7 m off kinova_jaco2)
     "rokae_xmate_cr7": "xmatecr7_ik", "rokae_xmate_sr3": "xmatesr3_ik",
     "doosan_m1013": "m1013_ik",  # (ssik's piper_ik is another PiPER model than agilex_piper)
+    # 7-joint arms (its rizon4_ik is 5.5e-3 off flexiv_rizon4 after the best frame fit)
+    "kuka_iiwa7": "iiwa7_ik", "kuka_iiwa14": "iiwa14_ik", "franka_panda": "franka_panda_ik",
+    "franka_fr3": "fr3_ik", "kinova_gen3": "gen3_ik", "ufactory_xarm7": "xarm7_ik",
+    "rokae_xmate_pro7": "xmatepro7_ik",
 }
 SSIK_MATCH = 1e-9  # largest |T_geoik - B T_ssik E| entry (m, or rotation entries) accepted
-SSIK_FIT_Q = np.random.default_rng(20240601).uniform(-np.pi, np.pi, (24, 6))
-SSIK_FIT_Q[0] = 0.0
-SSIK_CHECK_Q = np.random.default_rng(20240602).uniform(-np.pi, np.pi, (64, 6))
+
+
+def ssik_fit_q(dof):
+    """The joint vectors (24, dof) the frames are fitted on (the first q = 0)."""
+    q = np.random.default_rng(20240601).uniform(-np.pi, np.pi, (24, dof))
+    q[0] = 0.0
+    return q
+
+
+def ssik_check_q(dof):
+    """The joint vectors (64, dof) the fitted mapping is checked on."""
+    return np.random.default_rng(20240602).uniform(-np.pi, np.pi, (64, dof))
 
 
 def _rotvec(R):
@@ -282,7 +319,7 @@ class SSIK(Peer):
     name, package = "ssik", "ssik"
     inputs_note = "T the 4x4 NumPy array of B^-1 [R p] E^-1 (ssik's base and tool frames)"
 
-    def __init__(self, robot):
+    def __init__(self, robot, respect_limits=False):
         super().__init__(robot)
         arm = SSIK_ARMS.get(robot.name or "")
         if arm is None:
@@ -294,14 +331,15 @@ class SSIK(Peer):
             raise LookupError(f"this ssik has no prebuilt arm {arm!r}")
         module = importlib.import_module(path)
         self._fk = module.fk
-        self.native = functools.partial(module.solve, respect_limits=False,
+        self.native = functools.partial(module.solve, respect_limits=respect_limits,
                                         enumerate_windings=False)
-        self.call = f"{arm}.solve(T, respect_limits=False, enumerate_windings=False)"
+        self.call = f"{arm}.solve(T, respect_limits={respect_limits}, enumerate_windings=False)"
         self.arm = arm
-        self._B, self._E = fit_frames(transform(*robot.fk(SSIK_FIT_Q)),
-                                      np.array([module.fk(q) for q in SSIK_FIT_Q]))
+        fit_q = ssik_fit_q(robot.dof)
+        self._B, self._E = fit_frames(transform(*robot.fk(fit_q)),
+                                      np.array([module.fk(q) for q in fit_q]))
         self._B_inv, self._E_inv = np.linalg.inv(self._B), np.linalg.inv(self._E)
-        error = self.mapping_error(SSIK_CHECK_Q)
+        error = self.mapping_error(ssik_check_q(robot.dof))
         if not error <= SSIK_MATCH:
             raise LookupError(f"ssik's {arm} is not this arm: its kinematics differ by "
                               f"{error:.1e} after the best frame fit")
@@ -310,7 +348,7 @@ class SSIK(Peer):
         return [(self._B_inv @ T @ self._E_inv,) for T in transform(R, p)]
 
     def results(self, sols):
-        return np.array([s.q for s in sols], dtype=float).reshape(-1, 6), None
+        return np.array([s.q for s in sols], dtype=float).reshape(-1, self.robot.dof), None
 
     def fk(self, q):
         T = self._B @ self._fk(np.asarray(q, dtype=float)) @ self._E

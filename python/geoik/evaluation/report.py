@@ -360,3 +360,94 @@ def write_all(res, out_dir):
     with open(paths["results.json"], "w") as f:
         json.dump(res, f, indent=1)
     return paths
+
+
+def _judged_row(name, a):
+    """A row of the 7-joint tables: rows and exact rows per pose, worst errors, wrong, NaN."""
+    return [name, f"{a['rows_per_pose']:.1f}", f"{a['exact_per_pose']:.1f}",
+            _e(a["position"]["max"]), _e(a["orientation"]["max"]), a["wrong"], a["nan"]]
+
+
+def markdown7(res):
+    """The report of a 7-joint preset's evaluation (seven.evaluate7)."""
+    m = res["machine"]
+    j, angle = res["locked_joint"], res["locked_angle"]
+    out = [f"# geoik evaluation: {res['robot']} (7 joints)", "",
+           f"{res['n']:,} random joint vectors within the joint limits (seed {res['seed']}); "
+           f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, NumPy {m['numpy']}.",
+           "Solvers: " + ", ".join(f"{k} {v}" for k, v in res["solvers"].items()) + "."]
+    for name, why in res["missing_peers"].items():
+        out.append(f"Not compared: {name}, {why}.")
+    if res["mapping_error"]:
+        out.append("Frame mappings checked (peer forward kinematics against geoik's, 100 random "
+                   "q, largest entry difference): " + ", ".join(
+                       f"{k} {v:.1e}" for k, v in res["mapping_error"].items()) + ".")
+    header = ["solver", "rows per pose", "exact per pose", "worst position (m)",
+              "worst orientation (rad)", "wrong", "NaN"]
+
+    out += ["", "## Every solution for the SEW angle", ""]
+    psi = res["psi"]
+    if "not_solved" in psi:
+        out.append(f"psi is not solved on this arm: {psi['not_solved']}.")
+    else:
+        out += [f"Each q solved from its own SEW angle (psi by {res['psi_method']}); success: "
+                "the generating q among the rows within 1e-6 rad.", ""]
+        out += _table(["SEW angle", "rows", "success", "joint error median", "max"]
+                      + header[1:],
+                      [[kind, a["rows"], f"{a['success']:.2%}", _e(a["joint"]["median"]),
+                        _e(a["joint"]["max"])] + _judged_row(kind, a)[1:]
+                       for kind, a in psi.items()])
+
+    out += ["", f"## Joint {j + 1} locked at {angle} rad", "",
+            f"Joint {j + 1} (q[{j}]) held at {angle} in every generating q, the other six "
+            "solved; success: the generating q among the rows.", ""]
+    out += _table(["solver", "success"] + header[1:],
+                  [[name, f"{a['success']:.2%}"] + _judged_row(name, a)[1:]
+                   for name, a in res["locked"].items()])
+
+    out += ["", "## The sampled self-motion", "",
+            f"geoik's ik_all(n={res['family_n']}) and ssik's solve (its own sampling), both "
+            "within the joint limits; every row judged.", ""]
+    out += _table(header, [_judged_row(name, a) for name, a in res["family"].items()])
+
+    c = res["closest"]
+    out += ["", "## Nearest to a seed", "",
+            f"ik_closest on {c['poses']} poses, the seed the generating q plus N(0, "
+            f"{c['seed_sigma']}) rad per joint (clipped to the limits), against the nearest "
+            f"exact solution within the limits over a sweep of {c['sweep']:,} values of the "
+            f"parameter it searches: {c['missed']} farther than the sweep's best"
+            + (f" (by up to {c['worst_excess']:.3g} rad)" if c["missed"] else "")
+            + f"; distance to the seed median {_e(c['distance']['median'])} rad, "
+            f"{c['least_squares']} least-squares answers, {c['none']} without an answer."]
+
+    t = res["timing_python"]
+    out += ["", "## Timing (ns per call, one pose a call)", "",
+            f"Python, {t['runs']} interleaved runs, medians; each call on inputs prepared "
+            "before the clock starts; 'times geoik's' against the geoik row that answers the "
+            "same question just above it.", ""]
+    out += _table(["solver", "call", "poses", "ns per call", "times the UR5e's ik",
+                   "times geoik's"],
+                  [[r["solver"], r["call"], f"{r['poses']:,}", _ns(r["ns"]),
+                    _ratio(r["over_ur"]), _ratio(r.get("over_geoik"))] for r in t["rows"]])
+    cpp = res.get("timing_cpp")
+    out += [""]
+    if cpp:
+        ctx = cpp["context"]
+        out += [f"C++ (geoik_bench, Google Benchmark, median of its repetitions; "
+                f"{ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz), ns per item:", ""]
+        out += _table(["benchmark", "ns", "measures"],
+                      [[name, _ns(ns), cpp["measures"][name]] for name, ns in cpp["ns"].items()])
+    else:
+        out += ["C++ microbenchmark: not built (scripts/setup.sh builds it)."]
+    return "\n".join(out) + "\n"
+
+
+def write7(res, out_dir):
+    """report.md and results.json of a 7-joint evaluation in out_dir. Returns the paths."""
+    os.makedirs(out_dir, exist_ok=True)
+    paths = {name: os.path.join(out_dir, name) for name in ("report.md", "results.json")}
+    with open(paths["report.md"], "w") as f:
+        f.write(markdown7(res))
+    with open(paths["results.json"], "w") as f:
+        json.dump(res, f, indent=1)
+    return paths
