@@ -5,6 +5,7 @@
 
 #include <geoik/families/srs.hpp>
 
+#include "family_rows.hpp"
 #include "seven_args.hpp"
 
 namespace {
@@ -59,6 +60,31 @@ struct SRSIK {
       solver.solve(n, R_in, p_in, a_in, q_out, ls_out);
     }
     return py::make_tuple(Q, is_ls);
+  }
+
+  /// ik_all of one pose R (3, 3), p (3,) at the angles psi (K,): one stack solve, then the
+  /// rows within limits (7, 2) that family_rows keeps -> (q (L, 7), is_ls (L,), branch (L,),
+  /// psi (L,)).
+  py::tuple family(const Array& R, const Array& p, const Array& psi, const Array& limits,
+                   bool least_squares) const {
+    require_shape(R, {3, 3}, "R");
+    require_shape(p, {3}, "p");
+    require_shape(psi, {-1}, "psi");
+    require_shape(limits, {7, 2}, "limits");
+    const py::ssize_t K = psi.shape(0);
+    std::vector<double> R_k(9 * K), p_k(3 * K), Q(7 * 8 * K);
+    std::vector<char> ls(8 * K);  // (vector<bool> is packed bits)
+    for (py::ssize_t k = 0; k < K; ++k) {
+      std::copy(R.data(), R.data() + 9, R_k.data() + 9 * k);
+      std::copy(p.data(), p.data() + 3, p_k.data() + 3 * k);
+    }
+    {
+      py::gil_scoped_release release;
+      solver.solve(K, R_k.data(), p_k.data(), psi.data(), Q.data(), reinterpret_cast<bool*>(ls.data()));
+    }
+    return geoik_bindings::family_rows(
+        Q.data(), reinterpret_cast<const bool*>(ls.data()), psi.data(), K, 8,
+        Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data()), least_squares);
   }
 
   /// ik_closest over psi for n poses: R (n, 3, 3), p (n, 3), seed (n, 7), limits (7, 2),
@@ -116,6 +142,8 @@ void bind_seven_dof(py::module_& m) {
       .def("ik_one", &SRSIK::ik_one, py::arg("R"), py::arg("p"), py::arg("psi"))
       .def("ik", &SRSIK::ik, py::arg("R"), py::arg("p"), py::arg("psi"))
       .def("sew_angle", &SRSIK::sew_angle, py::arg("q"))
+      .def("family", &SRSIK::family, py::arg("R"), py::arg("p"), py::arg("psi"), py::arg("limits"),
+           py::arg("least_squares"))
       .def("closest", &SRSIK::closest, py::arg("R"), py::arg("p"), py::arg("seed"), py::arg("limits"),
            py::arg("weights"), py::arg("metric"))
       .def("kin", &SRSIK::kin);

@@ -6,14 +6,17 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <geoik/families/spherical.hpp>
 #include <geoik/families/spherical_two_intersecting.hpp>
 #include <geoik/families/sew_search.hpp>
 
 #include "arrays.hpp"
+#include "family_rows.hpp"
 #include "seven_args.hpp"
 
 namespace py = pybind11;
@@ -35,6 +38,10 @@ struct Search {
   virtual void solve(std::ptrdiff_t n, const double* R, const double* p, const double* psi,
                      double* Q, bool* is_ls) const = 0;
   virtual double sew_angle(const double* q) const = 0;
+  virtual int held_rows() const = 0;  // rows per held angle: the held arm's solutions
+  virtual int max_held() const = 0;   // held angles a held() call takes
+  virtual void held(const double* R, const double* p, const double* theta, int K, double* Q,
+                    bool* ok) const = 0;
   virtual void closest(const double* R, const double* p, const Q7& seed, const Eigen::Matrix<double, 7, 2>& limits,
                        const Q7& w, JointMetric metric, double* q, int& branch, double& distance,
                        double& theta) const = 0;
@@ -51,6 +58,12 @@ template <typename F> struct SearchOf final : Search {
     search.solve(n, R, p, psi, Q, is_ls);
   }
   double sew_angle(const double* q) const override { return search.sew_angle(q); }
+  int held_rows() const override { return decltype(search)::M; }
+  int max_held() const override { return decltype(search)::max_samples; }
+  void held(const double* R, const double* p, const double* theta, int K, double* Q,
+            bool* ok) const override {
+    search.held(R, p, theta, K, Q, ok);
+  }
   void closest(const double* R, const double* p, const Q7& seed, const Eigen::Matrix<double, 7, 2>& limits,
                const Q7& w, JointMetric metric, double* q, int& branch, double& distance,
                double& theta) const override {
@@ -91,6 +104,33 @@ struct PySearch {
     Array out(q.shape(0));
     for (py::ssize_t i = 0; i < q.shape(0); ++i) out.mutable_data()[i] = s->sew_angle(q.data() + 7 * i);
     return out;
+  }
+
+  /// ik_all of one pose R (3, 3), p (3,) with the held joint at theta (K,): every branch
+  /// (held(), max_held angles a call), then the exact rows within limits (7, 2) that
+  /// family_rows keeps -> (q (L, 7), is_ls (L,), branch (L,), theta (L,)).
+  py::tuple family(const Array& R, const Array& p, const Array& theta, const Array& limits) const {
+    require_shape(R, {3, 3}, "R");
+    require_shape(p, {3}, "p");
+    require_shape(theta, {-1}, "theta");
+    require_shape(limits, {7, 2}, "limits");
+    const py::ssize_t K = theta.shape(0);
+    const int M = s->held_rows(), chunk = s->max_held();
+    std::vector<double> Q(7 * M * K);
+    std::vector<char> ls(M * K);  // is_ls: not ok
+    {
+      py::gil_scoped_release release;
+      std::vector<char> ok(M * chunk);
+      for (py::ssize_t k = 0; k < K; k += chunk) {
+        const int n = int(std::min<py::ssize_t>(chunk, K - k));
+        s->held(R.data(), p.data(), theta.data() + k, n, Q.data() + 7 * M * k,
+                reinterpret_cast<bool*>(ok.data()));
+        for (int i = 0; i < M * n; ++i) ls[M * k + i] = !ok[i];
+      }
+    }
+    return geoik_bindings::family_rows(
+        Q.data(), reinterpret_cast<const bool*>(ls.data()), theta.data(), K, M,
+        Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data()), false);
   }
 
   /// ik_closest over the held joint for n poses: R (n, 3, 3), p (n, 3), seed (n, 7), limits
@@ -145,6 +185,8 @@ PYBIND11_MODULE(_sew_search, m) {
   py::class_<PySearch>(m, "SewSearch")
       .def("ik", &PySearch::ik, py::arg("R"), py::arg("p"), py::arg("psi"), py::arg("threads") = 1)
       .def("sew_angle", &PySearch::sew_angle, py::arg("q"))
+      .def("family", &PySearch::family, py::arg("R"), py::arg("p"), py::arg("theta"),
+           py::arg("limits"))
       .def("closest", &PySearch::closest, py::arg("R"), py::arg("p"), py::arg("seed"), py::arg("limits"),
            py::arg("weights"), py::arg("metric"));
   // sew_search(family, H6, P6, R6: the held arm in its family's form; joint, reversed, h, p,

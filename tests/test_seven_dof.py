@@ -280,6 +280,51 @@ def test_ik_all_samples_the_self_motion():
     assert set(np.round(fam.psi, 12)) <= set(np.round(np.linspace(-np.pi, np.pi, 24, endpoint=False), 12))
 
 
+def _ik_all_in_numpy(robot, R, p, n, least_squares, joint):
+    """ik_all from its definition, in NumPy: every row of the n-value sweep (psi on an SRS
+    arm, else the held joint), the kept ones shifted by geoik.limits.nearest."""
+    values = np.linspace(-np.pi, np.pi, n, endpoint=False)
+    if joint is None:
+        Q, ls = robot._srs().ik(np.repeat(R[None], n, 0), np.repeat(p[None], n, 0), values)
+    else:
+        Q, ls = robot._locked_stack(R, p, joint, values)
+    M = Q.shape[1]
+    Q, ls = Q.reshape(-1, 7), ls.reshape(-1)
+    keep = np.isfinite(Q).all(-1) & (least_squares | ~ls)
+    shifted, ok = lim.nearest(Q[keep], lim._wrap(Q[keep]), robot.limits)
+    sel = np.flatnonzero(keep)[ok]
+    return shifted[ok], ls[sel], np.tile(np.arange(M), n)[sel], np.repeat(values, M)[sel]
+
+
+@pytest.mark.parametrize("name,least_squares", [
+    ("kuka_iiwa14", False), ("kuka_iiwa14", True), ("franka_panda", False),
+    ("ufactory_xarm7", False)])
+def test_ik_all_is_its_numpy_definition(name, least_squares):
+    """ik_all's compiled assembly (bindings/family_rows.hpp) against the same sweep's rows
+    shifted in NumPy: the same rows, branches and values, on poses within reach and beyond
+    it (where the SRS rows are least-squares); every exact row reproduces the pose."""
+    robot = geoik.robot(name)
+    q = sample_q(robot, 3, np.random.default_rng(41))
+    R, p = robot.fk(q)
+    R, p = np.concatenate([R, R[:1]]), np.concatenate([p, p[:1] + [0.0, 0.0, 3 * robot.size]])
+    joint = None if robot.family is not None else robot.end_lock.joint
+    # The SRS rows are the same solver call's: the same bits. The search arms' held poses are
+    # formed in C++ (EndLock::pose6) and in NumPy (sew_search.EndLock.solve): rounding apart.
+    # The xArm 7's rows are polished, in C++ on the 7R arm (to 1e-16 m here), in NumPy on the
+    # held 6R arm (1e-13 m): 4e-10 rad apart where a joint is conditioned by 1/sin q6.
+    tol = {"kuka_iiwa14": 0.0, "franka_panda": 1e-12, "ufactory_xarm7": 1e-9}[name]
+    for i in range(len(R)):
+        fam = robot.ik_all(R[i], p[i], n=40, least_squares=least_squares)
+        q_ref, ls_ref, b_ref, v_ref = _ik_all_in_numpy(robot, R[i], p[i], 40, least_squares, joint)
+        assert fam.branch.tolist() == b_ref.tolist() and fam.psi.tolist() == v_ref.tolist(), i
+        assert fam.is_ls.tolist() == ls_ref.tolist(), i
+        assert np.abs(fam.q - q_ref).max(initial=0.0) <= tol, i
+        e_p, e_R = pose_errors(robot, fam.q[None, ~fam.is_ls], R[i], p[i])
+        assert e_p.max(initial=0.0) < 1e-12 * robot.size and e_R.max(initial=0.0) < 1e-12, i
+    # the last pose is beyond reach: no exact row (on the SRS arm, least-squares rows)
+    assert fam.is_ls.all() and (len(fam.q) > 0) == least_squares
+
+
 # Locked joints ---------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name,joint,family", [

@@ -336,7 +336,9 @@ class SevenDofRobot:
         turn: psi = -pi + 2 pi k / n on an SRS arm, else the angle of locked_joint (default:
         the lockable joint ik_closest uses) over its range. One pose. Each solution is shifted
         by 2 pi per joint into the limits (nearest its wrapped value; dropped if no shift
-        fits). Returns IKFamily (q, is_ls, branch, psi)."""
+        fits). Compiled (one stack solve, then the shifts) on SRS arms and, exact rows, on the
+        arms with psi by search; a locked_joint other than robot.end_lock's, or least-squares
+        rows there, through the locked 6R Robot. Returns IKFamily (q, is_ls, branch, psi)."""
         n = v.scalar(n, "n")
         if n != int(n) or n < 1:
             raise ValueError(f"`n` must be a positive integer, got {n}")
@@ -344,7 +346,17 @@ class SevenDofRobot:
         R, p, leading, _ = pose_in.poses(pose, "raise", False)
         if leading:
             raise ValueError("ik_all takes one pose; use ik with a stack of psi values")
-        values, Q, is_ls = self._sweep(R[0], p[0], n, sew, locked_joint)
+        joint = None if locked_joint is None else _check_joint(locked_joint)
+        values = np.linspace(-np.pi, np.pi, n, endpoint=False)
+        # In C++ (bindings/family_rows.hpp): psi on an SRS arm; the search arms' held end
+        # joint, exact rows
+        if self.family is not None and joint is None:
+            return IKFamily(*self._srs(sew).family(R[0], p[0], values, self.limits, least_squares))
+        if self.psi_method == "search" and joint in (None, self.end_lock.joint) and \
+                not least_squares:
+            search = self._psi_solver(sew)
+            return IKFamily(*search.family(R[0], p[0], values, self.limits))
+        values, Q, is_ls = self._sweep(R[0], p[0], n, sew, joint)
         K = Q.shape[1]
         psi = np.repeat(values, K)
         branch = np.tile(np.arange(K), n)

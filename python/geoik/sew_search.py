@@ -123,6 +123,11 @@ class PsiSearch:
     def sew_angle(self, q):
         return self._search.sew_angle(np.ascontiguousarray(q, dtype=float))
 
+    def family(self, R, p, theta, limits):
+        """ik_all's rows of one pose R (3, 3), p (3,) with the held joint at theta (K,):
+        (q (L, 7), is_ls (L,), branch (L,), theta (L,)), exact rows within the limits."""
+        return self._search.family(R, p, theta, np.ascontiguousarray(limits, dtype=float))
+
     def closest(self, R, p, seeds, limits, weights, metric):
         """ik_closest over the held joint (sew_search.hpp's closest; exact held arms):
         (q (n, 7), branch (n,), distance (n,), held angle (n,)); distance inf where no exact

@@ -91,6 +91,40 @@ void test_sew_search() {
     threw = true;
   }
   CHECK(threw, "sew search: a held arm the family does not solve did not throw");
+
+  // held: every branch at given q7 (ik_all's sampling). At each pose's own q7 (and two other
+  // angles) its generating q is among the rows; every row marked ok reproduces the pose.
+  constexpr int M = decltype(search)::M;
+  std::array<double, 7 * M * 3> H;
+  std::array<bool, M * 3> ok;
+  int held_missed = 0, held_rows = 0;
+  double held_worst = 0;
+  for (int i = 0; i < 50; ++i) {
+    const std::array<double, 3> theta{qs[i][6], -2.0, 1.0};
+    Eigen::internal::set_is_malloc_allowed(false);
+    search.held(R.data() + 9 * i, p.data() + 3 * i, theta.data(), 3, H.data(), ok.data());
+    Eigen::internal::set_is_malloc_allowed(true);
+    const Pose<double> X = fwdkin(kin, qs[i]);
+    double best = 1e9;
+    for (int r = 0; r < 3 * M; ++r) {
+      const Q7 q = Eigen::Map<const Q7>(H.data() + 7 * r);
+      CHECK(ok[r] == q.allFinite(), "sew search held: row %d ok %d but finite %d", r, ok[r], q.allFinite());
+      if (!ok[r]) continue;
+      ++held_rows;
+      held_worst = std::max(held_worst, pose_error(fwdkin(kin, q), X));
+      CHECK(std::abs(wrap_to_pi(q[6] - theta[r / M])) <= 1e-15, "sew search held: q7 %.17g at theta %.17g",
+            q[6], theta[r / M]);
+      if (r < M) {
+        double gap = 0;
+        for (int j = 0; j < 7; ++j) gap = std::max(gap, std::abs(wrap_to_pi(q[j] - qs[i][j])));
+        best = std::min(best, gap);
+      }
+    }
+    held_missed += best > 1e-10;
+  }
+  CHECK(held_missed == 0, "sew search held: %d of 50 generating q missed at their own q7", held_missed);
+  CHECK(held_rows >= 50 && held_worst <= 1e-13, "sew search held: %d rows, pose error %g", held_rows,
+        held_worst);
 }
 
 }  // namespace geoik

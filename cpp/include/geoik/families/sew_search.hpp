@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -168,6 +169,23 @@ template <typename Solver, typename T> class SewSearch {
   T sew_angle(const T* q) const {
     const Pose<T> X = fwdkin(kin_, Q7(Eigen::Map<const Q7>(q)));
     return points_.psi(q, X.R, X.p, sew_);
+  }
+
+  /// Every branch of one pose R (row-major 3x3), p with the held joint at theta[0..K), K at
+  /// most max_samples: Q (K, M, 7) row-major, the held joint at wrap(theta); ok (K, M) where
+  /// the row reaches the pose (on a near-family held arm: polished on the arm, polish_held),
+  /// else NaN. One stack solve of the held arm: ik_all's sampling of the self-motion.
+  void held(const T* R_in, const T* p_in, const T* theta, int K, T* Q_out, bool* ok) const {
+    assert(K >= 0 && K <= max_samples);
+    const Job job{Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_in), Vec3<T>(p_in), T(0)};
+    std::array<T, 6 * M * max_samples> Q6;
+    std::array<bool, M * max_samples> ls;
+    rows6(job, theta, K, Q6.data(), ls.data());
+    for (int i = 0; i < M * K; ++i) {
+      Q7 q;
+      ok[i] = assemble(Q6.data() + 6 * i, ls[i], theta[i / M], q) && (!near_ || polish_held(job, q));
+      Eigen::Map<Q7>(Q_out + 7 * i) = ok[i] ? q : Q7::Constant(std::numeric_limits<T>::quiet_NaN());
+    }
   }
 
   /// Every solution found of one pose R (row-major 3x3), p for the angle psi: Q (16, 7)
