@@ -18,6 +18,7 @@
 #include "arrays.hpp"
 #include "family_stacks.hpp"
 #include "fast_ik.hpp"
+#include "one_pose.hpp"
 #include <geoik/sp5.hpp>
 #include <geoik/sp6.hpp>
 
@@ -36,6 +37,9 @@ using geoik_bindings::Array;
 using geoik_bindings::parallel_chunks;
 using geoik_bindings::kinematics;
 using geoik_bindings::kinematics_n;
+using geoik_bindings::one_pose;
+using geoik_bindings::one_transform;
+using geoik_bindings::orthonormality_error;
 using geoik_bindings::require_shape;
 using geoik_bindings::RowMat;
 using geoik_bindings::vec3;
@@ -80,50 +84,6 @@ template <typename Fn> void with_family(const std::string& name, Fn&& f) {
     if (!found && name == decltype(family)::name) found = true, f(family);
   });
   if (!found) throw py::value_error("_core: unknown family '" + name + "'");
-}
-
-/// max |M^T M - I| of one matrix; NaN if an entry is not finite (maxCoeff may skip NaNs).
-double orthonormality_error(const Mat3d& M) {
-  if (!M.allFinite()) return std::nan("");
-  return (M.transpose() * M - Mat3d::Identity()).cwiseAbs().maxCoeff();
-}
-
-/// A one-pose argument of the fast paths: R a float64 (3, 3) array and p a float64 (3,)
-/// array, both finite, R a rotation within rotation_tol. False for anything else, which the
-/// Python layer then checks and answers with a clear error.
-bool one_pose(const py::handle& R_in, const py::handle& p_in, double rotation_tol, Mat3d& R_0T,
-              Vec3d& p_0T) {
-  if (!py::isinstance<py::array>(R_in) || !py::isinstance<py::array>(p_in)) return false;
-  const auto R = py::reinterpret_borrow<py::array>(R_in);
-  const auto p = py::reinterpret_borrow<py::array>(p_in);
-  const auto f64 = py::dtype::of<double>();
-  if (!R.dtype().is(f64) || !p.dtype().is(f64) || R.ndim() != 2 || R.shape(0) != 3 ||
-      R.shape(1) != 3 || p.ndim() != 1 || p.shape(0) != 3)
-    return false;
-  for (int i = 0; i < 3; ++i) {
-    p_0T[i] = *static_cast<const double*>(p.data(i));
-    for (int j = 0; j < 3; ++j) R_0T(i, j) = *static_cast<const double*>(R.data(i, j));
-  }
-  return p_0T.allFinite() && orthonormality_error(R_0T) <= rotation_tol &&
-         R_0T.determinant() > 0;
-}
-
-/// The one-transform argument of the fast path: T a float64 (4, 4) array whose last row is
-/// [0, 0, 0, 1], its R and p as one_pose takes them. False for anything else.
-bool one_transform(const py::handle& T_in, double rotation_tol, Mat3d& R_0T, Vec3d& p_0T) {
-  if (!py::isinstance<py::array>(T_in)) return false;
-  const auto T = py::reinterpret_borrow<py::array>(T_in);
-  if (!T.dtype().is(py::dtype::of<double>()) || T.ndim() != 2 || T.shape(0) != 4 ||
-      T.shape(1) != 4)
-    return false;
-  const auto at = [&](int i, int j) { return *static_cast<const double*>(T.data(i, j)); };
-  if (at(3, 0) != 0.0 || at(3, 1) != 0.0 || at(3, 2) != 0.0 || at(3, 3) != 1.0) return false;
-  for (int i = 0; i < 3; ++i) {
-    p_0T[i] = at(i, 3);
-    for (int j = 0; j < 3; ++j) R_0T(i, j) = at(i, j);
-  }
-  return p_0T.allFinite() && orthonormality_error(R_0T) <= rotation_tol &&
-         R_0T.determinant() > 0;
 }
 
 /// FastIk's solve for a solver type S (ExactSolver or NearSolver): (R, p) or (T).

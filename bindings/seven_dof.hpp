@@ -64,19 +64,21 @@ struct SRSIK {
 
   /// ik_all of one pose R (3, 3), p (3,) at the angles psi (K,): one stack solve, then the
   /// rows within limits (7, 2) that family_rows keeps -> (q (L, 7), is_ls (L,), branch (L,),
-  /// psi (L,)).
-  py::tuple family(const Array& R, const Array& p, const Array& psi, const Array& limits,
-                   bool least_squares) const {
-    require_shape(R, {3, 3}, "R");
-    require_shape(p, {3}, "p");
+  /// psi (L,)); None unless R and p are a pose one_pose takes (the Python layer then checks).
+  py::object family(const py::handle& R_in, const py::handle& p_in, const Array& psi,
+                    const Array& limits, bool least_squares) const {
     require_shape(psi, {-1}, "psi");
     require_shape(limits, {7, 2}, "limits");
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    const RowMat<3, 3> R = R_0T;
     const py::ssize_t K = psi.shape(0);
     std::vector<double> R_k(9 * K), p_k(3 * K), Q(7 * 8 * K);
     std::vector<char> ls(8 * K);  // (vector<bool> is packed bits)
     for (py::ssize_t k = 0; k < K; ++k) {
       std::copy(R.data(), R.data() + 9, R_k.data() + 9 * k);
-      std::copy(p.data(), p.data() + 3, p_k.data() + 3 * k);
+      std::copy(p_0T.data(), p_0T.data() + 3, p_k.data() + 3 * k);
     }
     {
       py::gil_scoped_release release;

@@ -17,6 +17,7 @@
 
 #include "arrays.hpp"
 #include "family_rows.hpp"
+#include "one_pose.hpp"
 #include "seven_args.hpp"
 
 namespace py = pybind11;
@@ -108,12 +109,16 @@ struct PySearch {
 
   /// ik_all of one pose R (3, 3), p (3,) with the held joint at theta (K,): every branch
   /// (held(), max_held angles a call), then the exact rows within limits (7, 2) that
-  /// family_rows keeps -> (q (L, 7), is_ls (L,), branch (L,), theta (L,)).
-  py::tuple family(const Array& R, const Array& p, const Array& theta, const Array& limits) const {
-    require_shape(R, {3, 3}, "R");
-    require_shape(p, {3}, "p");
+  /// family_rows keeps -> (q (L, 7), is_ls (L,), branch (L,), theta (L,)); None unless R and
+  /// p are a pose one_pose takes within rotation_tol (the Python layer then checks).
+  py::object family(const py::handle& R_in, const py::handle& p_in, const Array& theta,
+                    const Array& limits, double rotation_tol) const {
     require_shape(theta, {-1}, "theta");
     require_shape(limits, {7, 2}, "limits");
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!geoik_bindings::one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R = R_0T;
     const py::ssize_t K = theta.shape(0);
     const int M = s->held_rows(), chunk = s->max_held();
     std::vector<double> Q(7 * M * K);
@@ -123,7 +128,7 @@ struct PySearch {
       std::vector<char> ok(M * chunk);
       for (py::ssize_t k = 0; k < K; k += chunk) {
         const int n = int(std::min<py::ssize_t>(chunk, K - k));
-        s->held(R.data(), p.data(), theta.data() + k, n, Q.data() + 7 * M * k,
+        s->held(R.data(), p_0T.data(), theta.data() + k, n, Q.data() + 7 * M * k,
                 reinterpret_cast<bool*>(ok.data()));
         for (int i = 0; i < M * n; ++i) ls[M * k + i] = !ok[i];
       }
@@ -186,7 +191,7 @@ PYBIND11_MODULE(_sew_search, m) {
       .def("ik", &PySearch::ik, py::arg("R"), py::arg("p"), py::arg("psi"), py::arg("threads") = 1)
       .def("sew_angle", &PySearch::sew_angle, py::arg("q"))
       .def("family", &PySearch::family, py::arg("R"), py::arg("p"), py::arg("theta"),
-           py::arg("limits"))
+           py::arg("limits"), py::arg("rotation_tol"))
       .def("closest", &PySearch::closest, py::arg("R"), py::arg("p"), py::arg("seed"), py::arg("limits"),
            py::arg("weights"), py::arg("metric"));
   // sew_search(family, H6, P6, R6: the held arm in its family's form; joint, reversed, h, p,

@@ -325,6 +325,29 @@ def test_ik_all_is_its_numpy_definition(name, least_squares):
     assert fam.is_ls.all() and (len(fam.q) > 0) == least_squares
 
 
+@pytest.mark.parametrize("name", ["kuka_iiwa14", "franka_panda"])
+def test_ik_all_fast_call_is_the_checked_call(name):
+    """ik_all(R, p, n=...) with float64 arrays goes straight to C++; any other input goes
+    through the checks first: the same bits either way, and the checks' messages for a pose
+    the C++ check refuses."""
+    robot = geoik.robot(name)
+    q = sample_q(robot, 1, np.random.default_rng(43))[0]
+    R, p = robot.fk(q)
+    fast = robot.ik_all(R, p, n=24)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    for other in (robot.ik_all(R.tolist(), p.tolist(), n=24), robot.ik_all(T, n=24),
+                  robot.ik_all(np.asfortranarray(R), p, n=np.int64(24))):
+        for a, b in zip(fast, other):
+            assert a.dtype == b.dtype and a.tobytes() == b.tobytes()
+    with pytest.raises(ValueError, match="rotation"):
+        robot.ik_all(2 * R, p, n=24)
+    with pytest.raises(ValueError, match="finite|NaN"):
+        robot.ik_all(R, np.array([np.nan, 0.0, 0.0]), n=24)
+    with pytest.raises(ValueError, match="`n` must be a positive integer"):
+        robot.ik_all(R, p, n=-3)
+
+
 # Locked joints ---------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name,joint,family", [

@@ -339,6 +339,13 @@ class SevenDofRobot:
         fits). Compiled (one stack solve, then the shifts) on SRS arms and, exact rows, on the
         arms with psi by search; a locked_joint other than robot.end_lock's, or least-squares
         rows there, through the locked 6R Robot. Returns IKFamily (q, is_ls, branch, psi)."""
+        # ik_all(R, p, n=...) with float64 arrays: straight to C++, which checks the pose
+        # (None for anything it does not take, which then gets the checks and messages)
+        if len(pose) == 2 and sew is None and locked_joint is None and type(n) is int and \
+                n >= 1 and type(least_squares) is bool:
+            fast = self._family(pose[0], pose[1], _turn(n), least_squares, None)
+            if fast is not None:
+                return _new_tuple(IKFamily, fast)
         n = v.scalar(n, "n")
         if n != int(n) or n < 1:
             raise ValueError(f"`n` must be a positive integer, got {n}")
@@ -347,15 +354,9 @@ class SevenDofRobot:
         if leading:
             raise ValueError("ik_all takes one pose; use ik with a stack of psi values")
         joint = None if locked_joint is None else _check_joint(locked_joint)
-        values = np.linspace(-np.pi, np.pi, n, endpoint=False)
-        # In C++ (bindings/family_rows.hpp): psi on an SRS arm; the search arms' held end
-        # joint, exact rows
-        if self.family is not None and joint is None:
-            return IKFamily(*self._srs(sew).family(R[0], p[0], values, self.limits, least_squares))
-        if self.psi_method == "search" and joint in (None, self.end_lock.joint) and \
-                not least_squares:
-            search = self._psi_solver(sew)
-            return IKFamily(*search.family(R[0], p[0], values, self.limits))
+        out = self._family(R[0], p[0], _turn(n), bool(least_squares), sew, joint)
+        if out is not None:
+            return IKFamily(*out)
         values, Q, is_ls = self._sweep(R[0], p[0], n, sew, joint)
         K = Q.shape[1]
         psi = np.repeat(values, K)
@@ -365,6 +366,17 @@ class SevenDofRobot:
         shifted, feasible = lim.nearest(Q[keep], _wrap(Q[keep]), self.limits)
         sel = np.flatnonzero(keep)[feasible]
         return IKFamily(shifted[feasible], is_ls[sel], branch[sel], psi[sel])
+
+    def _family(self, R, p, values, least_squares, sew, joint=None):
+        """ik_all in C++ (bindings/family_rows.hpp) where it runs: psi on an SRS arm, the held
+        end joint's exact rows on a search arm; (q, is_ls, branch, values) or None (not
+        compiled for these options, or a pose the C++ check does not take)."""
+        if self.family is not None and joint is None:
+            return self._srs(sew).family(R, p, values, self.limits, least_squares)
+        if self.psi_method == "search" and joint in (None, self.end_lock.joint) and \
+                not least_squares:
+            return self._psi_solver(sew).family(R, p, values, self.limits)
+        return None
 
     def _sweep(self, R, p, n, sew, locked_joint, lo=-np.pi, hi=np.pi, closed=False):
         """The solutions of one pose at n redundancy values in [lo, hi): (values, Q (n, M,
@@ -529,6 +541,14 @@ def _end_lock(kin):
         except ValueError:
             pass
     return None
+
+
+@functools.lru_cache(maxsize=64)
+def _turn(n):
+    """ik_all's n values over a turn, [-pi, pi), read-only (shared between calls)."""
+    values = np.linspace(-np.pi, np.pi, n, endpoint=False)
+    values.flags.writeable = False
+    return values
 
 
 def wrap_angle(a):

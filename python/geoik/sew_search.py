@@ -11,6 +11,7 @@ locked-joint searches of seven_dof use it); PsiSearch is the compiled search for
 import numpy as np
 
 from . import _sew_search
+from ._validate import ROTATION_TOL
 from .families import classify
 from .kinematics import Kinematics, rot_stack
 
@@ -125,8 +126,9 @@ class PsiSearch:
 
     def family(self, R, p, theta, limits):
         """ik_all's rows of one pose R (3, 3), p (3,) with the held joint at theta (K,):
-        (q (L, 7), is_ls (L,), branch (L,), theta (L,)), exact rows within the limits."""
-        return self._search.family(R, p, theta, np.ascontiguousarray(limits, dtype=float))
+        (q (L, 7), is_ls (L,), branch (L,), theta (L,)), exact rows within the limits; None
+        unless R and p are float64 arrays of a pose (rotation within ROTATION_TOL)."""
+        return self._search.family(R, p, theta, limits, ROTATION_TOL)
 
     def closest(self, R, p, seeds, limits, weights, metric):
         """ik_closest over the held joint (sew_search.hpp's closest; exact held arms):
