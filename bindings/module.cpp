@@ -136,6 +136,33 @@ template <typename F> struct ExactSolver {
     return solve_one(R_0T, p_0T, branch);
   }
 
+  /// A 7R arm's one pose with joint `joint` held at `angle`, this solver the 6R arm left
+  /// (reversed: seen from the tool, its joints the 7R arm's in reverse): (Q (M, 7), is_ls
+  /// (M,)), the held joint at angle; None for a pose ik_one does not take. geoik.seven_dof's
+  /// locked= on one pose, with no NumPy in between.
+  py::object ik_one_locked(const py::handle& R_in, const py::handle& p_in, int joint,
+                           double angle, bool reversed) const {
+    static_assert(N == 6, "a 7R arm's joint held leaves a 6R arm");
+    if (joint < 0 || joint > 6) throw py::value_error("_core: joint out of range");
+    Mat3d R_0T;
+    Vec3d p_0T;
+    if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    if (reversed) {  // the base's pose in the tool frame
+      R_0T.transposeInPlace();
+      p_0T = -(R_0T * p_0T);
+    }
+    const RowMat<3, 3> R = R_0T;
+    std::array<double, 6 * M> Q6;
+    Array Q({M, 7});
+    py::array_t<bool> is_ls(M);
+    lanes::solve_pose(solver, R.data(), p_0T.data(), -1, Q6.data(), is_ls.mutable_data());
+    double* q = Q.mutable_data();
+    for (int r = 0; r < M; ++r)
+      for (int i = 0, k = 0; i < 7; ++i)
+        q[7 * r + i] = i == joint ? angle : Q6[6 * r + (reversed ? 5 - k++ : k++)];
+    return py::make_tuple(Q, is_ls);
+  }
+
   /// One checked pose: (Q (M, dof), is_ls (M,)), or for a branch (q (dof,), is_ls).
   py::object solve_one(const Mat3d& R_0T, const Vec3d& p_0T, int branch) const {
     const RowMat<3, 3> R = R_0T;
@@ -658,6 +685,8 @@ PYBIND11_MODULE(GEOIK_MODULE, m) {
     const std::string exact = std::string(F::name) + "_exact", near = std::string(F::name) + "_near";
     py::class_<ExactSolver<F>>(m, exact.c_str())
         .def("ik_one", &ExactSolver<F>::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
+        .def("ik_one_locked", &ExactSolver<F>::ik_one_locked, py::arg("R"), py::arg("p"),
+             py::arg("joint"), py::arg("angle"), py::arg("reversed"))
         .def("fast_ik", &bind_fast_ik<ExactSolver<F>>, py::arg("robot"), py::arg("result_type"))
         .def("ik", &ExactSolver<F>::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
              py::arg("threads") = 1, py::arg("branch") = -1);

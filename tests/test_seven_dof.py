@@ -379,6 +379,30 @@ def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family):
     assert found >= (5 if near else 6)
 
 
+@pytest.mark.parametrize("name,joint", [("kuka_iiwa14", 6), ("kuka_iiwa14", 2),
+                                        ("franka_panda", 6), ("franka_panda", 0)])  # 0: general 6R
+def test_locked_one_pose_in_cpp_is_the_stack_in_numpy(name, joint):
+    """ik(R, p, locked=...) on one float64 pose runs in C++ (the pose reversed where the
+    6R arm is seen from the tool, the held joint inserted); a stack in NumPy around the 6R
+    solve. The same rows and flags within rounding, and the checks' messages for a pose
+    the C++ check refuses."""
+    robot = geoik.robot(name)
+    q = sample_q(robot, 8, np.random.default_rng(47))
+    q[:, joint] = 0.4
+    R, p = robot.fk(q)
+    lock = {joint: 0.4}
+    stack = robot.ik(R, p, locked=lock)
+    for i in range(len(q)):
+        one = robot.ik(R[i], p[i], locked=lock)
+        assert one.is_ls.tolist() == stack.is_ls[i].tolist()
+        np.testing.assert_allclose(one.q, stack.q[i], rtol=0, atol=1e-13)  # NaN rows alike
+        rows = ~np.isnan(one.q[:, 0])
+        assert (one.q[rows, joint] == 0.4).all()
+        assert joint_gap(one.q[~one.is_ls], q[i]).min() < 1e-10  # the generating q
+    with pytest.raises(ValueError, match="rotation"):
+        robot.ik(2 * R[0], p[0], locked=lock)
+
+
 @pytest.mark.parametrize("name", ["franka_panda", "ufactory_xarm7"])
 def test_ik_closest_of_a_non_srs_arm_searches_a_locked_joint(name):
     """Seeded at the generating q, the answer is that q (the xArm 7's held arm is near its

@@ -151,10 +151,16 @@ class _Locked:
                     f"from the base: {found}\nfrom the tool: {found_r}")
         self.robot = Robot(kin6)
         self.family = self.robot.family
+        # One float64 pose on an exact family's arm: all in C++ (module.cpp's ik_one_locked)
+        self._one = getattr(self.robot._solver, "ik_one_locked", None)
 
     def ik_one(self, R, p):
         """Every solution of one pose (R (3, 3), p (3,)), checked by the 6R Robot.ik:
         (Q (M, 7), is_ls (M,))."""
+        if self._one is not None:
+            out = self._one(R, p, self.joint, self.angle, self.reversed)
+            if out is not None:
+                return out
         if self.reversed:
             Rt = np.asarray(R, dtype=float).T
             R, p = np.ascontiguousarray(Rt), -(Rt @ np.asarray(p, dtype=float))
