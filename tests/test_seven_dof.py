@@ -15,6 +15,7 @@ import geoik
 from geoik import limits as lim
 from geoik import reference as ref
 from geoik.metrics import wrapped
+from geoik import seven_dof as seven_dof_module
 from geoik.presets import sample_q
 from geoik.urdf import load_chain
 
@@ -350,19 +351,24 @@ def test_ik_all_fast_call_is_the_checked_call(name):
 
 # Locked joints ---------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name,joint,family", [
-    ("franka_panda", 6, "spherical_two_intersecting"),   # reversed: the Panda's shoulder is spherical
-    ("franka_panda", 4, "spherical"),
-    ("kuka_iiwa14", 2, "spherical_two_intersecting"),
-    ("kuka_iiwa14", 6, "spherical_two_intersecting"),
-    ("kinova_gen3", 6, "spherical_two_intersecting")])
-def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family):
+@pytest.mark.parametrize("name,joint,family,near", [
+    ("franka_panda", 6, "spherical_two_intersecting", False),  # reversed: a spherical shoulder
+    ("franka_panda", 4, "spherical", False),
+    ("kuka_iiwa14", 2, "spherical_two_intersecting", False),
+    ("kuka_iiwa14", 6, "spherical_two_intersecting", False),
+    # near (their pi/2 written 1.5708): the near-family path, refined to 1e-12 of the size
+    ("kinova_gen3", 0, "spherical_two_intersecting", True),
+    ("ufactory_xarm7", 6, "spherical_two_intersecting", True),
+    # q7 held leaves the Gen3 a 6R arm 1.4% of its size off spherical_two_intersecting: past
+    # LOCK_NEAR_GAP, so the general 6R method (the near path left 1 of these 6 poses with
+    # every branch flagged)
+    ("kinova_gen3", 6, "general_6r", False)])
+def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family, near):
     robot = geoik.robot(name)
     rng = np.random.default_rng(18 + joint)
     q = sample_q(robot, 6, rng)
     R, p = robot.fk(q)
-    near = name == "kinova_gen3"  # its pi/2 written 1.5708: the near-family path, refined
-    tol = 1e-10 if near else 1e-12
+    tol = 1e-12 * robot.size if near or family == "general_6r" else 1e-12
     found = 0
     for i in range(6):
         sol = robot.ik(R[i], p[i], locked={joint: q[i, joint]})
@@ -372,11 +378,30 @@ def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family):
         exact = ~sol.is_ls
         if exact.any():
             e_p, e_R = pose_errors(robot, sol.q[exact], R[i], p[i])
-            assert e_p.max() < tol and e_R.max() < tol
+            assert e_p.max() < tol and e_R.max() < 1e-12
             found += joint_gap(sol.q[exact], q[i]).min() < 1e-9
-    # Every generating q comes back on the exact families; on the near path 1 pose of these 6
-    # (Gen3, seed 24) is left with every branch flagged (its refinement did not converge).
+    # Every generating q comes back, but on the near path one pose of these 6 can be left
+    # with every branch flagged (the xArm 7's, seed 24: its refinement did not converge)
     assert found >= (5 if near else 6)
+
+
+def test_a_locked_arm_far_from_its_family_is_solved_by_the_general_method():
+    """The Rizon 4 with q4 held is near the spherical family by 4.2% of its size, past
+    LOCK_NEAR_GAP: the near path (nominal branches refined on the arm) recovered 88.5% of
+    generating q there; the general 6R method, every one."""
+    robot = geoik.robot("flexiv_rizon4")
+    lock = robot._lock(3, 0.3)
+    assert lock.family.name == "general_6r"
+    kin = lock.robot.kin  # from the base: no family; from the tool: near spherical
+    fits = geoik.classify(kin).fits + geoik.classify(seven_dof_module.reversed_kinematics(kin)).fits
+    near = [f.gap for f in fits if f.near]
+    assert near and min(near) > seven_dof_module.LOCK_NEAR_GAP
+    q = sample_q(robot, 60, np.random.default_rng(3))
+    q[:, 3] = 0.3
+    R, p = robot.fk(q)
+    for i in range(len(q)):
+        sol = robot.ik(R[i], p[i], locked={3: 0.3})
+        assert joint_gap(sol.q[~sol.is_ls], q[i]).min() < 1e-9, i
 
 
 @pytest.mark.parametrize("name,joint", [("kuka_iiwa14", 6), ("kuka_iiwa14", 2),

@@ -23,7 +23,7 @@ from .jacobian import jacobian
 from .kinematics import Kinematics, dh_to_kin, fwdkin
 from .metrics import wrapped
 from .results import IKAll, IKChoice, IKSolution, IKSolutions
-from .seven_dof import SevenDofRobot
+from .seven_dof import SevenDofRobot, lock_classify
 from .urdf import load_chain
 
 REFINE_TOL = 1e-12      # near-family answers: rad, and position relative to the arm's size
@@ -77,6 +77,8 @@ class Robot:
     ignores them (its angles are in [-pi, pi]); ik_all and ik_closest honour them.
     """
 
+    _classify = staticmethod(classify)  # the family chosen for kin (a subclass may narrow it)
+
     def __new__(cls, kin=None, *args, **kwargs):
         # A 7-joint arm is a Robot7 (seven_dof.SevenDofRobot's methods on this class).
         if cls is Robot and isinstance(kin, Kinematics) and kin.dof == 7:
@@ -86,7 +88,7 @@ class Robot:
     def __init__(self, kin, limits=None, name=None):
         if not isinstance(kin, Kinematics):
             raise TypeError(f"`kin` must be a geoik.Kinematics, got {type(kin).__name__}")
-        found = classify(kin)
+        found = self._classify(kin)
         general = found.family is None  # no family fits: the general 6R method, exactly
         if general and kin.dof != 6:
             raise ValueError(f"no solver family covers {kin.dof}-joint arms yet")
@@ -468,6 +470,12 @@ class Robot:
         d = np.linalg.norm(wrapped(sol.q - q[:, None, :]), axis=-1)
         b = np.nanargmin(np.where(np.isnan(d), np.inf, d), axis=-1)
         return b.reshape(leading) if leading else int(b[0])
+
+
+class LockedArm(Robot):
+    """The 6R arm a 7R arm's held joint leaves (seven_dof's locked=): a Robot whose near
+    family counts only within seven_dof.LOCK_NEAR_GAP (seven_dof.lock_classify)."""
+    _classify = staticmethod(lock_classify)
 
 
 def ur_ik(kin, R, p, on_invalid="raise", project_rotation=False, threads=None):

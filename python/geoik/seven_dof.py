@@ -26,7 +26,7 @@ from . import _pose_input as pose_in
 from . import _sew_search
 from . import _validate as v
 from . import limits as lim
-from .families import Condition, Family, Fit, NEAR_GAP, EXACT_GAP, classify
+from .families import Classification, Condition, Family, Fit, NEAR_GAP, EXACT_GAP, classify
 from .kinematics import Kinematics
 from .results import IKSolution, IKSolutions
 from .sew_search import EndLock, PsiSearch, SEARCH_FAMILIES
@@ -129,27 +129,45 @@ def reversed_kinematics(kin):
     return Kinematics(H_r, P, Rt)
 
 
+# A locked joint's 6R arm takes a near family's path only this near it (rad, or of its size):
+# the path refines the nominal branches on the arm and completes them where a branch nearly
+# reaches the pose, which holds for a calibration's gap (the presets' near arms are 1e-5 to
+# 2.2e-3 off) but loses solutions farther off (the Rizon 4 with q4 held, 4.2% off the spherical
+# family: 88.5% of generating q; docs/seven_dof.md). Farther: the general 6R method.
+LOCK_NEAR_GAP = 3e-3
+
+
+def lock_classify(kin6):
+    """classify(kin6) for a locked arm: a near family only within LOCK_NEAR_GAP (the first
+    registered such), else none (the general 6R method)."""
+    found = classify(kin6)
+    if found.family is None or found.exact:
+        return found
+    close = [f.family for f in found.fits if f.near and f.gap <= LOCK_NEAR_GAP]
+    return Classification(close[0] if close else None, False, found.fits)
+
+
 class _Locked:
     """A 7R arm with one joint held: the 6R Robot that solves it, direct or reversed; where
-    no registered family fits either, the general 6R method (unless families_only, which
-    raises ValueError saying what was found)."""
+    no registered family fits either (a near one within LOCK_NEAR_GAP), the general 6R method
+    (unless families_only, which raises ValueError saying what was found)."""
 
     def __init__(self, robot7, joint, angle, families_only=False):
-        from .arm import Robot  # arm imports this module
         kin6 = locked_kinematics(robot7.kin, joint, angle)
         self.joint, self.angle, self.reversed = joint, float(angle), False
-        found = classify(kin6)
+        found = lock_classify(kin6)
         if found.family is None:
             kin_r = reversed_kinematics(kin6)
-            found_r = classify(kin_r)
+            found_r = lock_classify(kin_r)
             if found_r.family is not None:
                 kin6, found, self.reversed = kin_r, found_r, True
             elif families_only:
                 raise ValueError(
                     f"locking joint {joint} (q[{joint}]) of this 7R arm leaves a 6R arm that no "
-                    "registered 6R family solves, from the base or from the tool:\n"
-                    f"from the base: {found}\nfrom the tool: {found_r}")
-        self.robot = Robot(kin6)
+                    f"registered 6R family solves (a near one within {LOCK_NEAR_GAP:g}), from "
+                    f"the base or from the tool:\nfrom the base: {found}\nfrom the tool: {found_r}")
+        from .arm import LockedArm  # arm imports this module
+        self.robot = LockedArm(kin6)
         self.family = self.robot.family
         # One float64 pose on an exact family's arm: all in C++ (module.cpp's ik_one_locked)
         self._one = getattr(self.robot._solver, "ik_one_locked", None)
