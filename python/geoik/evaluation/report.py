@@ -351,15 +351,20 @@ def markdown_all(res):
     return "\n".join(out) + "\n"
 
 
-def write_all(res, out_dir):
-    """report.md and results.json of evaluate_all in out_dir. Returns the paths."""
+def _write_report(text, res, out_dir):
+    """report.md (text) and results.json (res) in out_dir. Returns the paths."""
     os.makedirs(out_dir, exist_ok=True)
     paths = {name: os.path.join(out_dir, name) for name in ("report.md", "results.json")}
     with open(paths["report.md"], "w") as f:
-        f.write(markdown_all(res))
+        f.write(text)
     with open(paths["results.json"], "w") as f:
         json.dump(res, f, indent=1)
     return paths
+
+
+def write_all(res, out_dir):
+    """report.md and results.json of evaluate_all in out_dir. Returns the paths."""
+    return _write_report(markdown_all(res), res, out_dir)
 
 
 def _judged_row(name, a):
@@ -444,10 +449,4 @@ def markdown7(res):
 
 def write7(res, out_dir):
     """report.md and results.json of a 7-joint evaluation in out_dir. Returns the paths."""
-    os.makedirs(out_dir, exist_ok=True)
-    paths = {name: os.path.join(out_dir, name) for name in ("report.md", "results.json")}
-    with open(paths["report.md"], "w") as f:
-        f.write(markdown7(res))
-    with open(paths["results.json"], "w") as f:
-        json.dump(res, f, indent=1)
-    return paths
+    return _write_report(markdown7(res), res, out_dir)

@@ -29,7 +29,7 @@ from ..presets import robot as preset, sample_q
 from . import microbench, peers
 from .evaluate import machine
 from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
-from .timing import RUNS, _loop, _seconds
+from .timing import RUNS, _loop, interleaved
 
 LOCKED_ANGLE = 0.3   # rad, within every preset's limits
 FAMILY_N = 16        # ik_all's values of the redundancy: ssik's iiwa sampling has 16
@@ -192,15 +192,7 @@ def timing7(robot, q, eaik, ssik, runs=RUNS, closest_poses=None):
     rows.append(_row("geoik", "Robot.ik_closest(R, p, q_seed=q_seed)", k,
                      _loop(lambda R_i, p_i, s: robot.ik_closest(R_i, p_i, q_seed=s),
                            [(R[i], p[i], seed[i]) for i in range(k)])))
-    for r in rows:
-        r["fn"]()  # warm-up
-    seconds = [[] for _ in rows]
-    for _ in range(runs):
-        for r, s in zip(rows, seconds):
-            s.append(_seconds(r["fn"]))
-    for r, s in zip(rows, seconds):
-        del r["fn"]
-        r["ns"] = float(np.median(s)) / r["poses"] * 1e9
+    interleaved(rows, runs)
     for r in rows:
         r["over_ur"] = r["ns"] / rows[0]["ns"]
         if r["versus"] is not None:

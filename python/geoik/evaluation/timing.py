@@ -69,10 +69,10 @@ def _seconds(fn):
         gc.enable()
 
 
-def timing(robot, found, R, p, single=SINGLE, runs=RUNS):
-    """Rows {solver, mode, threads, poses, measures, ns (per pose), ...} for geoik and the
-    peers `found` on the poses R (N, 3, 3), p (N, 3), measured as METHOD says."""
-    rows = _rows(robot, found, R, p, single)
+def interleaved(rows, runs):
+    """Each row's fn (a call over its r["poses"] poses) timed in turn within each of `runs`
+    runs, after one warm-up call each; sets r["ns"], the median run's time per pose, and
+    drops fn."""
     for r in rows:
         r["fn"]()  # warm-up: first calls allocate and fill caches
     seconds = [[] for _ in rows]
@@ -82,6 +82,13 @@ def timing(robot, found, R, p, single=SINGLE, runs=RUNS):
     for r, s in zip(rows, seconds):
         del r["fn"]
         r["ns"] = float(np.median(s)) / r["poses"] * 1e9
+
+
+def timing(robot, found, R, p, single=SINGLE, runs=RUNS):
+    """Rows {solver, mode, threads, poses, measures, ns (per pose), ...} for geoik and the
+    peers `found` on the poses R (N, 3, 3), p (N, 3), measured as METHOD says."""
+    rows = _rows(robot, found, R, p, single)
+    interleaved(rows, runs)
     ours = {(r["mode"], r["threads"]): r["ns"] for r in rows if r["solver"] == "geoik"}
     native = {r["solver"]: r["ns"] for r in rows if r["mode"] == "single"}
     for r in rows:
