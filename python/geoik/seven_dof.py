@@ -567,9 +567,14 @@ def _end_lock(kin):
     return None
 
 
-@functools.lru_cache(maxsize=64)
 def _turn(n):
-    """ik_all's n values over a turn, [-pi, pi), read-only (shared between calls)."""
+    """ik_all's n values over a turn, [-pi, pi), read-only; the usual counts (up to 4096)
+    made once and shared between calls."""
+    return _turn_cached(n) if n <= 4096 else np.linspace(-np.pi, np.pi, n, endpoint=False)
+
+
+@functools.lru_cache(maxsize=32)
+def _turn_cached(n):
     values = np.linspace(-np.pi, np.pi, n, endpoint=False)
     values.flags.writeable = False
     return values

@@ -24,7 +24,6 @@ Every answer is judged with geoik's forward kinematics and rules.py's tolerances
 import numpy as np
 
 from .. import __version__, limits as lim, metrics
-from ..poses import transform
 from ..presets import robot as preset, sample_q
 from . import microbench, peers
 from .evaluate import machine
@@ -38,7 +37,7 @@ SEED_SIGMA = 0.4     # rad, the seeds' distance from the generating q
 CLOSEST_TOL = 1e-9   # rad: an ik_closest answer farther than the sweep's best by more misses
 TIMED = 200          # poses timed one per call
 # The Gen3 and Rizon 4: ik_closest searches a locked joint in Python, through a 6R Robot per
-# value (measured here: 5 and 8 s a pose), and the sweep as much per 400 values: a few poses.
+# value (measured here: 3 to 4 s a pose), and the sweep about as much: a few poses.
 SLOW_CLOSEST = 3     # poses checked against the sweep
 SLOW_TIMED = 1       # poses of ik_closest timed
 CPP_PATTERN = "BM_fk_plain|BM_ur_ik<double>$|BM_srs|BM_sew"
