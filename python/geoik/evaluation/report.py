@@ -29,9 +29,11 @@ def _accuracy_row(name, a):
             _e(a["orientation"]["median"]), _e(a["orientation"]["max"]), a["wrong"], a["nan"]]
 
 
-def markdown(res, plots=()):
+def _header(res, title):
+    """A preset report's opening lines: title, poses and machine, solvers, peers left out and
+    the checked frame mappings."""
     m = res["machine"]
-    out = [f"# geoik evaluation: {res['robot']}", "",
+    out = [f"# {title}", "",
            f"{res['n']:,} random joint vectors within the joint limits (seed {res['seed']}); "
            f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, NumPy {m['numpy']}.",
            "Solvers: " + ", ".join(f"{k} {v}" for k, v in res["solvers"].items()) + "."]
@@ -41,6 +43,11 @@ def markdown(res, plots=()):
         out.append("Frame mappings checked (peer forward kinematics against geoik's, 100 random "
                    "q, largest entry difference): " + ", ".join(
                        f"{k} {v:.1e}" for k, v in res["mapping_error"].items()) + ".")
+    return out
+
+
+def markdown(res, plots=()):
+    out = _header(res, f"geoik evaluation: {res['robot']}")
 
     out += ["", "## Forward kinematics against the seed's UR simulator (UR5e)", ""]
     out += _table(["q (deg)", "geoik p (mm)", "simulator p (mm)"],
@@ -375,18 +382,8 @@ def _judged_row(name, a):
 
 def markdown7(res):
     """The report of a 7-joint preset's evaluation (seven.evaluate7)."""
-    m = res["machine"]
     j, angle = res["locked_joint"], res["locked_angle"]
-    out = [f"# geoik evaluation: {res['robot']} (7 joints)", "",
-           f"{res['n']:,} random joint vectors within the joint limits (seed {res['seed']}); "
-           f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, NumPy {m['numpy']}.",
-           "Solvers: " + ", ".join(f"{k} {v}" for k, v in res["solvers"].items()) + "."]
-    for name, why in res["missing_peers"].items():
-        out.append(f"Not compared: {name}, {why}.")
-    if res["mapping_error"]:
-        out.append("Frame mappings checked (peer forward kinematics against geoik's, 100 random "
-                   "q, largest entry difference): " + ", ".join(
-                       f"{k} {v:.1e}" for k, v in res["mapping_error"].items()) + ".")
+    out = _header(res, f"geoik evaluation: {res['robot']} (7 joints)")
     header = ["solver", "rows per pose", "exact per pose", "worst position (m)",
               "worst orientation (rad)", "wrong", "NaN"]
 
