@@ -38,12 +38,12 @@ SIMULATOR = [  # the seed's UR simulator readings (UR5e): q (deg), tool position
 
 
 class Solver:
-    """A solver under evaluation: solve(R (N,3,3), p (N,3)) -> Q (N, M, 6) padded with NaN
+    """A solver under evaluation: solve(R (N,3,3), p (N,3)) -> Q (N, M, dof) padded with NaN
     rows, flagged (N, M), returned (N, M) (False on padding)."""
 
-    def __init__(self, name, version, solve_one=None, solve_stack=None):
+    def __init__(self, name, version, solve_one=None, solve_stack=None, dof=6):
         self.name, self.version = name, version
-        self.solve_one, self.solve_stack = solve_one, solve_stack
+        self.solve_one, self.solve_stack, self.dof = solve_one, solve_stack, dof
 
     def solve(self, R, p):
         if self.solve_stack is not None:
@@ -53,7 +53,7 @@ class Solver:
             return Q, is_ls, ~(np.isnan(Q).all(-1) & is_ls)
         sols = [self.solve_one(R[i], p[i]) for i in range(len(p))]
         m = max([len(Q) for Q, _ in sols] + [1])
-        Q = np.full((len(p), m, 6), np.nan)
+        Q = np.full((len(p), m, self.dof), np.nan)
         flagged = np.zeros((len(p), m), dtype=bool)
         returned = np.zeros((len(p), m), dtype=bool)
         for i, (Q_i, ls_i) in enumerate(sols):

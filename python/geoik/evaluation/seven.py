@@ -26,7 +26,7 @@ import numpy as np
 from .. import __version__, limits as lim, metrics
 from ..presets import robot as preset, sample_q
 from . import microbench, peers
-from .evaluate import machine
+from .evaluate import Solver, machine
 from .rules import EXACT_TOL, SUCCESS_TOL, VALID_TOL, summary
 from .timing import RUNS, _loop, interleaved
 
@@ -80,23 +80,26 @@ def psi_accuracy(robot, q):
     return out
 
 
+def _answers(solvers, R, p):
+    """Each solver's one-pose answers padded into a stack (evaluate.Solver): {name: (Q (N, M,
+    7), claims (N, M): returned and not flagged)}."""
+    out = {}
+    for s in solvers:
+        Q, flagged, returned = s.solve(R, p)
+        out[s.name] = (Q, returned & ~flagged)
+    return out
+
+
 def locked_accuracy(robot, q, eaik):
     """The locked joint held at LOCKED_ANGLE in q (n, 7): geoik's ik(locked=) one pose a call
     and EAIK's, judged alike; {solver: ...}."""
     R, p = robot.fk(q)
-    joint = robot._lock_joint()
-    answers = {"geoik": [robot.ik(R[i], p[i], locked={joint: LOCKED_ANGLE})
-                         for i in range(len(q))]}
+    locked = {robot._lock_joint(): LOCKED_ANGLE}
+    solvers = [Solver("geoik", "", dof=7, solve_one=lambda R_i, p_i: robot.ik(R_i, p_i, locked=locked))]
     if eaik is not None:
-        answers["EAIK"] = [eaik.ik(R[i], p[i]) for i in range(len(q))]
+        solvers.append(Solver("EAIK", "", dof=7, solve_one=eaik.ik))
     out = {}
-    for name, sols in answers.items():
-        m = max(len(Q) for Q, _ in sols)
-        Q = np.full((len(q), m, 7), np.nan)
-        claims = np.zeros((len(q), m), dtype=bool)
-        for i, (Q_i, ls_i) in enumerate(sols):
-            Q[i, :len(Q_i)] = Q_i
-            claims[i, :len(Q_i)] = True if ls_i is None else ~np.asarray(ls_i, dtype=bool)
+    for name, (Q, claims) in _answers(solvers, R, p).items():
         joint_err = _recovered(Q, q)
         out[name] = {"success": float(np.mean(joint_err < SUCCESS_TOL)),
                      "joint": summary(joint_err), **_judge(robot, R, p, Q, claims)}
@@ -108,20 +111,12 @@ def family_accuracy(robot, q, ssik):
     judged alike (no generating q to find: a sampling holds q only if it samples q's own
     parameter); {solver: ...}."""
     R, p = robot.fk(q)
-    answers = {"geoik": [(f.q, f.is_ls) for f in (robot.ik_all(R[i], p[i], n=FAMILY_N)
-                                                  for i in range(len(q)))]}
+    solvers = [Solver("geoik", "", dof=7,
+                      solve_one=lambda R_i, p_i: robot.ik_all(R_i, p_i, n=FAMILY_N)[:2])]
     if ssik is not None:
-        answers["ssik"] = [ssik.ik(R[i], p[i]) for i in range(len(q))]
-    out = {}
-    for name, sols in answers.items():
-        m = max([len(Q) for Q, _ in sols] + [1])
-        Q = np.full((len(q), m, 7), np.nan)
-        claims = np.zeros((len(q), m), dtype=bool)
-        for i, (Q_i, ls_i) in enumerate(sols):
-            Q[i, :len(Q_i)] = Q_i
-            claims[i, :len(Q_i)] = True if ls_i is None else ~np.asarray(ls_i, dtype=bool)
-        out[name] = _judge(robot, R, p, Q, claims)
-    return out
+        solvers.append(Solver("ssik", "", dof=7, solve_one=ssik.ik))
+    return {name: _judge(robot, R, p, Q, claims)
+            for name, (Q, claims) in _answers(solvers, R, p).items()}
 
 
 def _sweep_best(robot, R, p, seed):
