@@ -3,6 +3,10 @@
 # float each in a program of its own, so that the build runs them on two cores: its fixed-size
 # 24x24 eigenproblem is 5.7 CPU minutes of compile under the sanitizers (both scalars).
 add_executable(geoik_test_core test_core.cpp test_families.cpp test_srs.cpp test_sew_search.cpp)
+# Compiled as one translation unit: the four files instantiate many of the same templates
+# (the lanes, Eigen's fixed sizes, the solvers they share), which separate units compile
+# once each. Measured here under the sanitizers: 109 CPU-s against 160 for the four apart.
+set_target_properties(geoik_test_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 add_executable(geoik_test_general_6r test_general_6r.cpp)
 add_executable(geoik_test_general_6r_float test_general_6r_float.cpp)
 set(GEOIK_TESTS geoik_test_core geoik_test_general_6r geoik_test_general_6r_float)
