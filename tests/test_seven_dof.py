@@ -386,16 +386,16 @@ def test_a_locked_joint_is_solved_by_a_6r_family(name, joint, family, near):
 
 
 def test_a_locked_arm_far_from_its_family_is_solved_by_the_general_method():
-    """The Rizon 4 with q4 held is near the spherical family by 4.2% of its size, past
-    LOCK_NEAR_GAP: the near path (nominal branches refined on the arm) recovered 88.5% of
-    generating q there; the general 6R method, every one."""
+    """The Rizon 4 with q4 held is off the spherical family by 4.2% of its size, past
+    near_gap and LOCK_NEAR_GAP: the near path (nominal branches refined on the arm) recovered
+    88.5% of generating q there; the general 6R method, every one."""
     robot = geoik.robot("flexiv_rizon4")
     lock = robot._lock(3, 0.3)
     assert lock.family.name == "general_6r"
     kin = lock.robot.kin  # from the base: no family; from the tool: near spherical
     fits = geoik.classify(kin).fits + geoik.classify(seven_dof_module.reversed_kinematics(kin)).fits
-    near = [f.gap for f in fits if f.near]
-    assert near and min(near) > seven_dof_module.LOCK_NEAR_GAP
+    nearest = min(f.gap for f in fits)
+    assert geoik.families.NEAR_GAP < nearest < 0.05 and not any(f.near for f in fits)
     q = sample_q(robot, 60, np.random.default_rng(3))
     q[:, 3] = 0.3
     R, p = robot.fk(q)

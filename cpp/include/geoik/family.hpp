@@ -44,9 +44,12 @@ struct Condition {
 
 /// A family applies exactly when every gap is within exact_gap (rounding of the arm's own
 /// numbers: 64 ulp of 1), and through the near-family path when every gap is within near_gap
-/// (a factory calibration moves axes by tenths of a degree and offsets by millimetres).
+/// (a factory calibration moves axes by tenths of a degree and offsets by millimetres: 1.8e-3
+/// to 8.9e-3 off on the calibrated URs of docs/calibrated.md). Farther, the nominal branches
+/// carried to the arm lose solutions: UR5e arms perturbed 1.6e-2 to 5e-2 off the family lost
+/// 0.3% to 3.6% of 1,000 random q each by the near path, the general 6R method none.
 constexpr double exact_gap = 64 * std::numeric_limits<double>::epsilon();
-constexpr double near_gap = 0.05;
+constexpr double near_gap = 0.01;
 
 namespace detail {
 /// A length or angle for an error message, to 3 significant digits.
