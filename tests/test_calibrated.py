@@ -15,7 +15,7 @@ from geoik.presets import nominal_dh, perturbed_dh
 from geoik.arm import SAME_TOL
 from geoik.metrics import rotation_angle, wrapped
 from geoik.poses import transform
-from helpers import random_q
+from helpers import perturbed_kin, random_q
 
 ALPHA, A, D = nominal_dh("ur5e")
 
@@ -108,6 +108,43 @@ def test_an_arm_far_from_ur_structure_is_solved_as_a_general_6r():
     sol = robot.ik(*robot.fk(q))
     d = np.abs(wrapped(sol.q - q[:, None])).max(-1)
     assert np.where(np.isnan(d) | sol.is_ls, np.inf, d).min(-1).max() < 1e-9
+
+
+def test_an_arm_beyond_the_near_gap_is_solved_as_a_general_6r():
+    # Axes tilted by 1 deg, offsets moved by 1 cm: 3.7e-2 off the UR family. The near path
+    # (taken up to 5e-2 before near_gap was 1e-2) recovered 99.0% of these 2,000 q.
+    kin = perturbed_kin(geoik.robot("ur5e").kin, np.random.default_rng(6), angle_deg=1.0,
+                        length=1e-2)
+    robot = geoik.Robot(kin)
+    ur = next(f for f in robot.classification.fits if f.family.name == "ur")
+    assert geoik.families.NEAR_GAP < ur.gap < 0.05 and robot.family.name == "general_6r"
+    q = random_q(np.random.default_rng(1), 2000)
+    R, p = robot.fk(q)
+    Q, is_ls = robot.ik(R, p)
+    assert recovered(Q, is_ls, q).all()
+
+
+@pytest.mark.parametrize("name, seed", [("ur5e", 1), ("ur5e", 3), ("ur3e", 3)])
+def test_ik_finds_the_solutions_the_branches_lose(name, seed):
+    # Calibrations on which the general method's searches, run only where a flagged branch
+    # nearly reached the pose or an exact row lay by the wrist singularity, left 1, 2 and 3
+    # of these 20,000 q without their generating q: a flagged branch by the wrist (q5 up to
+    # 0.13 rad from it, often with the elbow at a fold), its exact neighbours farther off, and
+    # an odd count of exact rows (a 6R arm's real solutions come in pairs).
+    robot = geoik.Robot.from_dh(*perturbed_dh(name, np.random.default_rng(seed)))
+    q = random_q(np.random.default_rng(1), 20_000)
+    R, p = robot.fk(q)
+    Q, is_ls = robot.ik(R, p)
+    # Within 1e-6 rad: next to a double root q moves as the square root of the pose's
+    # rounding (a shoulder-singular pose here: a row reproducing it to 6e-13 m, 4.5e-7 rad off)
+    found = recovered(Q, is_ls, q, tol=1e-6)
+    assert found.all(), np.nonzero(~found)[0]
+    # Every unflagged row exact; its flag was set by the C++ forward kinematics at 1e-12 of
+    # the size, which numpy's rounds differently by 1e-16 m (a row at 1.00005e-12 here).
+    R_ik, p_ik = robot.fk(np.nan_to_num(Q))
+    exact = ~is_ls
+    assert np.linalg.norm(p_ik - p[:, None], axis=-1)[exact].max() <= 1.001e-12 * robot.size
+    assert rotation_angle(R_ik, R[:, None])[exact].max() <= 1.001e-12
 
 
 def test_singular_sets_converge_or_are_flagged():

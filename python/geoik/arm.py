@@ -114,8 +114,9 @@ class Robot:
                                      CORRECTIONS, SINGULAR_BAND, SAME_TOL, FOLD_NUDGE)
             hooks, nominal = self._hooks, self.nominal
             wrist = None if hooks is None else (lambda q: hooks.measures(nominal, q)[0])
+            gap = next(f.gap for f in found.fits if f.family == self.family)
             self._solver = near_complete.NearRobotSolver(near, kin, self.family.max_solutions,
-                                                         wrist)
+                                                         wrist, gap)
         self._ik_one = self._solver.ik_one
         # robot.ik(R, p): straight to C++ where the solver has a one-pose call, else ik below
         self.ik = self._solver.fast_ik(self, IKSolutions)

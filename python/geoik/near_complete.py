@@ -27,15 +27,20 @@ class NearRobotSolver(CheckedPath):
     """Robot's solver for a near-family arm: rows 0 to M - 1 the family's branches on the exact
     model (the near solver's, unchanged: ik(..., branch=b) gives the same), rows M to 15 the
     exact solutions no branch row holds, sorted as the general method sorts them, then NaN
-    rows, flagged. They are sought where they can exist: at poses where a flagged branch
-    nearly reaches the pose (within NEARLY), or where an exact row lies within WRIST_BAND of
-    the wrist singularity (wrist(q) -> (K,), the family's wrist measure on the nominal
-    model). A pose no branch comes near is not searched (beyond reach, or within a
-    calibration's millimetres of the reach's edge).
+    rows, flagged. They are sought where they can exist:
+    - a flagged branch nearly reaches its pose (within NEARLY, or the arm's gap to its family
+      where that is larger: the calibration moves a branch's least-squares end about so far);
+    - a branch row, exact or flagged, lies within WRIST_BAND of the wrist singularity (wrist(q)
+      -> (K,), the family's wrist measure on the nominal model); a flagged one may be the side
+      whose solutions went astray;
+    - the exact rows are odd in number: a 6R arm's real solutions come in pairs but at a
+      double root (the 16th-degree polynomial's complex roots pair up), so one is missing.
+    A pose none of these holds for is not searched.
     No one-pose fast path (CheckedPath): a pose's answer must not depend on the call."""
 
-    def __init__(self, near, kin, family_rows, wrist):
+    def __init__(self, near, kin, family_rows, wrist, gap):
         self._near = near
+        self._nearly = max(NEARLY, gap)
         self._general = _general_6r.General6R(kin.H, kin.P, kin.R_6T)
         self._M = family_rows
         self._size = self._general.size
@@ -54,11 +59,11 @@ class NearRobotSolver(CheckedPath):
         exact = ~ls_b
         # A flagged branch that nearly reaches the pose stalled, left its branch or found
         # another's solution: a solution may be missing there. One far from it is beyond reach.
-        near = ls_b & (np.maximum(pos / self._size, ori) < NEARLY)
-        search = near.any(axis=1)
+        near = ls_b & (np.maximum(pos / self._size, ori) < self._nearly)
+        search = near.any(axis=1) | (exact.sum(axis=1) % 2 == 1)
         if self._wrist is not None:
             w = np.abs(self._wrist(np.nan_to_num(Q_b.reshape(-1, 6)))).reshape(n, M)
-            search |= (exact & (w < WRIST_BAND)).any(axis=1)
+            search |= (np.isfinite(Q_b).all(axis=-1) & (w < WRIST_BAND)).any(axis=1)
         at = np.nonzero(search)[0]
         if at.size:
             G, g_ls = self._general.robot_ik(np.ascontiguousarray(R[at]),
