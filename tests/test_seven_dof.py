@@ -392,7 +392,7 @@ def test_a_locked_arm_far_from_its_family_is_solved_by_the_general_method():
     robot = geoik.robot("flexiv_rizon4")
     lock = robot._lock(3, 0.3)
     assert lock.family.name == "general_6r"
-    kin = lock.robot.kin  # from the base: no family; from the tool: near spherical
+    kin = lock.robot.kin  # from the base: no family; from the tool: 4.2% off spherical
     fits = geoik.classify(kin).fits + geoik.classify(seven_dof_module.reversed_kinematics(kin)).fits
     nearest = min(f.gap for f in fits)
     assert geoik.families.NEAR_GAP < nearest < 0.05 and not any(f.near for f in fits)
