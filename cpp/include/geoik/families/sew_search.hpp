@@ -30,6 +30,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geoik/branch_roots.hpp"
 #include "geoik/branch_sweep.hpp"
 #include "geoik/brent.hpp"
 #include "geoik/closest.hpp"
@@ -126,21 +127,10 @@ template <typename T> struct EndLock {
   }
 };
 
-struct SewSearchOptions {
+/// The search's settings: the root search's (branch_roots.hpp; tol is |e| of a root, rad)
+/// and its own.
+struct SewSearchOptions : RootSearchOptions {
   int samples = 128;        // of theta round the circle
-  int dip_steps = 32;       // golden sections for a dip: to 0.618^32 = 2e-7 of its interval
-  int end_coarse = 12;      // bisections for a track's end: to 2^-12 of a sample step, and
-  int end_steps = 45;       // to 2^-45 where e is within `dip` of zero there
-  int end_samples = 16;     // the resampling up to an end
-  int illinois_steps = 60;
-  double dip = 0.5;         // rad: minima of |e| below this are searched
-  double psi_tol = 1e-12;   // rad: |e| of a root (beside a fold theta's last ulp moves e 1e-13)
-  double iter_tol = 1e-15;  // rad: the Illinois target
-  double unresolved = 1e-6;  // rad: |e| of a collapsed bracket, polished on the 7R arm
-  double island = 0.05;     // a local minimum of a row's miss below this is searched
-  int island_steps = 40;    // golden sections for an island: to 0.618^40 = 4e-9 of 2 steps
-  double narrow = 1e-13;    // rad: a sign change narrower than this with e stepping by more
-                            // than pi/2 is a jump (e wrapping through pi, or E crossing SW)
   double same_tol = 1e-7;   // rad: roots this close are one
   int polish_steps = 4;     // Newton steps on a near-family arm
   double polish_dq = 1e-6;  // rad: psi's gradient by central differences
@@ -231,10 +221,11 @@ template <typename Solver, typename T> class SewSearch {
         if (same) twin[b] = c;
       }
     }
-    // 2, 3. brackets, dips and ends along each branch
-    Work w;
+    // 2, 3. brackets, dips and ends along each branch (branch_roots.hpp)
+    const Branches branches{*this, job};
+    BranchRoots<T, Branches, cap> search(branches, o_);
     for (int b = 0; b < M; ++b)
-      if (twin[b] < 0) scan(job, b, th.data(), e[b].data(), N + 1, true, w);
+      if (twin[b] < 0) search.scan(b, th.data(), e[b].data(), N + 1, true);
     // A branch can be born and die between two samples (an island of theta where it reaches
     // the pose): there its least-squares row's miss has a local minimum between misses.
     for (int b = 0; b < M; ++b) {
@@ -242,24 +233,21 @@ template <typename Solver, typename T> class SewSearch {
       for (int k = 1; k <= N; ++k) {
         const T r = res[b][k], rp = res[b][k - 1], rn = res[b][k == N ? 1 : k + 1];
         if (r > T(0) && r < T(o_.island) && rp > T(0) && rn > T(0) && r <= rp && r <= rn)
-          island(job, b, th[k] - h, th[k] + h, w);
+          search.island(b, th[k] - h, th[k] + h);
       }
     }
-    for (int i = 0; i < w.n_dips; ++i) dip(job, w.dips[i], w);
     // 4. the roots, each with its twins' rows
+    std::array<Root, cap> roots;
+    const int n_roots = search.roots(roots.data(), cap);
     std::array<Q7, cap> found;
     int n_found = 0;
-    const auto take = [&](const Root& r) {
+    for (int i = 0; i < n_roots; ++i) {
+      const Root& r = roots[i];
       for (int b = 0; b < M && n_found < cap; ++b) {
         if (b != r.b && twin[b] != r.b) continue;
         Q7 q;
         if (root_row(job, {b, r.theta, r.polish}, q)) found[n_found++] = q;
       }
-    };
-    for (int i = 0; i < w.n_roots; ++i) take(w.roots[i]);
-    for (int i = 0; i < w.n_brackets; ++i) {
-      Root r;
-      if (illinois(job, w.brackets[i], r)) take(r);
     }
     // 5. merged, sorted by the held joint
     std::array<int, cap> order;
@@ -408,17 +396,23 @@ template <typename Solver, typename T> class SewSearch {
     Vec3<T> p;
     T psi;
   };
-  struct Bracket { int b; T a, c, fa, fc; };
-  struct Dip { int b; T a, m, c, ea, em, ec; };
-  struct Root { int b; T theta; bool polish; };  // polish: theta alone cannot resolve it
-  struct Work {
-    std::array<Bracket, cap> brackets;
-    std::array<Dip, cap> dips;
-    std::array<Root, cap> roots;
-    int n_brackets = 0, n_dips = 0, n_roots = 0;
-    void bracket(const Bracket& x) { if (n_brackets < cap) brackets[n_brackets++] = x; }
-    void add_dip(const Dip& x) { if (n_dips < cap) dips[n_dips++] = x; }
-    void root(const Root& x) { if (n_roots < cap) roots[n_roots++] = x; }
+  using Root = BranchRoot<T>;
+  /// The held arm's branches at theta for the root search (branch_roots.hpp's Eval).
+  struct Branches {
+    const SewSearch& s;
+    const Job& job;
+    T at(int b, T theta) const { return s.at(job, b, theta); }
+    T miss(int b, T theta, T& e) const {
+      T q6[6];
+      bool ls;
+      s.row6(job, b, theta, q6, ls);
+      Q7 q;
+      if (s.assemble(q6, ls, theta, q)) {
+        e = s.err(job, q);
+        return T(0);
+      }
+      return s.assemble(q6, false, theta, q) ? s.residual(job, q) : std::numeric_limits<T>::infinity();
+    }
   };
 
   static T wrap(T a) {
@@ -481,177 +475,11 @@ template <typename Solver, typename T> class SewSearch {
     return at(job, b, theta, q);
   }
 
-  /// Brackets and dips of one branch's track th[0..J), e[0..J) (NaN: off the pose's reach);
-  /// with ends, the track's ends between samples too (followed by end()).
-  void scan(const Job& job, int b, const T* th, const T* e, int J, bool ends, Work& w) const {
-    const auto fin = [&](int j) { return j >= 0 && j < J && std::isfinite(e[j]); };
-    for (int j = 0; j + 1 < J; ++j)
-      if (fin(j) && fin(j + 1) && e[j] * e[j + 1] <= T(0)) crossing(job, b, th[j], th[j + 1], e[j], e[j + 1], w);
-    for (int j = 0; j < J; ++j) {
-      if (!fin(j) || !(std::abs(e[j]) < T(o_.dip))) continue;
-      const bool prv = fin(j - 1), nxt = fin(j + 1);
-      if (!prv && !nxt) continue;
-      if (prv && !(e[j] * e[j - 1] > T(0) && std::abs(e[j]) <= std::abs(e[j - 1]))) continue;
-      if (nxt && !(e[j] * e[j + 1] > T(0) && std::abs(e[j]) <= std::abs(e[j + 1]))) continue;
-      const int jp = prv ? j - 1 : j, jn = nxt ? j + 1 : j;
-      w.add_dip({b, th[jp], th[j], th[jn], e[jp], e[j], e[jn]});
-    }
-    if (!ends) return;
-    for (int j = 0; j < J; ++j) {
-      if (!fin(j)) continue;
-      if (j + 1 < J && !fin(j + 1)) end(job, b, th[j], th[j + 1] - th[j], e[j], w);
-      if (j > 0 && !fin(j - 1)) end(job, b, th[j], th[j - 1] - th[j], e[j], w);
-    }
-  }
-
-  /// A sign change of e between a and c: a root's bracket where e steps by less than pi/2,
-  /// else (psi turns fast where E nears the line SW, and e also changes sign where it wraps
-  /// through pi) halved until each part does, or is too narrow to hold anything but a jump.
-  void crossing(const Job& job, int b, T a, T c, T ea, T ec, Work& w) const {
-    struct Part { T a, c, ea, ec; };
-    std::array<Part, 48> stack;
-    int n = 0;
-    stack[n++] = {a, c, ea, ec};
-    while (n > 0) {
-      const Part x = stack[--n];
-      if (std::abs(x.ea - x.ec) <= pi<T>() / T(2)) {
-        w.bracket({b, x.a, x.c, x.ea, x.ec});
-        continue;
-      }
-      const T m = T(0.5) * (x.a + x.c);
-      if (!(std::abs(x.c - x.a) > T(o_.narrow)) || n + 2 > int(stack.size())) continue;
-      const T em = at(job, b, m);
-      if (!std::isfinite(em)) continue;
-      if (x.ea * em <= T(0)) stack[n++] = {x.a, m, x.ea, em};
-      if (em * x.ec <= T(0)) stack[n++] = {m, x.c, em, x.ec};
-    }
-  }
-
-  /// An island of branch b between a and c (neither reaches the pose): golden sections on
-  /// the least-squares row's miss until a point reaches it, then the island's two ends
-  /// followed from there (end(): bisection, resampling, scan).
-  void island(const Job& job, int b, T a, T c, Work& w) const {
-    const T g = T(0.6180339887498949);
-    T lo = a, hi = c, found = std::numeric_limits<T>::quiet_NaN(), e_found = found;
-    const auto f = [&](T x) {
-      T q6[6];
-      bool ls;
-      row6(job, b, x, q6, ls);
-      Q7 q;
-      if (assemble(q6, ls, x, q)) {
-        found = x, e_found = err(job, q);
-        return T(0);
-      }
-      return assemble(q6, false, x, q) ? residual(job, q) : std::numeric_limits<T>::infinity();
-    };
-    T x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
-    for (int r = 0; r < o_.island_steps && !std::isfinite(found); ++r) {
-      if (f1 < f2) {
-        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
-      } else {
-        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
-      }
-    }
-    if (!std::isfinite(found) || !std::isfinite(e_found)) return;
-    end(job, b, found, c - found, e_found, w);
-    end(job, b, found, a - found, e_found, w);
-  }
-
-  /// The least s e over [a, c] (s the sign of e at the end nearer zero) by golden sections
-  /// from m. A touch is a root; a dip through zero two brackets.
-  void dip(const Job& job, const Dip& d, Work& w) const {
-    const T s = std::abs(d.ea) < std::abs(d.ec) ? (d.ea < 0 ? T(-1) : T(1)) : (d.ec < 0 ? T(-1) : T(1));
-    const T g = T(0.6180339887498949);
-    const auto f = [&](T x) {
-      const T e = at(job, d.b, x);
-      return std::isfinite(e) ? s * e : std::numeric_limits<T>::infinity();
-    };
-    T lo = d.a, hi = d.c, x_best = d.m, f_best = s * d.em;
-    T x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
-    for (int r = 0; r < o_.dip_steps; ++r) {
-      if (f1 < f2) {
-        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
-      } else {
-        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
-      }
-    }
-    for (const auto& [x, fx] : {std::pair<T, T>{x1, f1}, std::pair<T, T>{x2, f2}})
-      if (fx < f_best) f_best = fx, x_best = x;
-    if (std::abs(f_best) <= T(o_.psi_tol)) {
-      w.root({d.b, x_best, false});
-    } else if (f_best < -T(o_.psi_tol)) {
-      w.bracket({d.b, d.a, x_best, d.ea, s * f_best});
-      w.bracket({d.b, x_best, d.c, s * f_best, d.ec});
-    }
-  }
-
-  /// Where the branch from (start, e0) ends within step, by bisection (end_coarse steps, and
-  /// to end_steps where e is within `dip` of zero there, so a root may lie next to the end);
-  /// then the track from start to there resampled (end_samples + 1 points graded as
-  /// (1 - u)^2 towards the end) and scanned.
-  void end(const Job& job, int b, T start, T step, T e0, Work& w) const {
-    T lo = start, hi = start + step, e_lo = e0;
-    for (int r = 0; r < o_.end_steps; ++r) {
-      if (r == o_.end_coarse && !(std::abs(e_lo) < T(o_.dip))) break;
-      const T mid = T(0.5) * (lo + hi), e = at(job, b, mid);
-      if (std::isfinite(e)) {
-        lo = mid, e_lo = e;
-      } else {
-        hi = mid;
-      }
-    }
-    if (lo == start) return;
-    const int J = o_.end_samples + 1;
-    std::array<T, 64> th, e;
-    for (int j = 0; j < J; ++j) {
-      const T u = T(1) - (T(1) - T(j) / T(J - 1)) * (T(1) - T(j) / T(J - 1));
-      const int k = step > 0 ? j : J - 1 - j;  // in increasing theta
-      th[k] = start + (lo - start) * u;
-      e[k] = j == 0 ? e0 : j == J - 1 ? e_lo : at(job, b, th[k]);
-    }
-    scan(job, b, th.data(), e.data(), J, false, w);
-  }
-
-  /// A root of e in a bracket (fa fc <= 0) by the Illinois method.
-  bool illinois(const Job& job, const Bracket& br, Root& out) const {
-    T a = br.a, c = br.c, fa = br.fa, fc = br.fc, ea = br.fa;
-    const T tol = T(o_.iter_tol);
-    for (int it = 0; it < o_.illinois_steps; ++it) {
-      if (!(std::abs(ea) > tol) || !(std::abs(fc) > tol) || !(std::abs(c - a) > T(1e-15))) break;
-      const T den = fc - fa;
-      T x = den != T(0) ? c - fc * (c - a) / den : T(0.5) * (a + c);
-      if (!((x - a) * (x - c) < T(0))) x = T(0.5) * (a + c);
-      const T fx = at(job, br.b, x);
-      if (!std::isfinite(fx)) return false;  // the track reached no solution
-      if (fx * fc < T(0)) {
-        a = c, fa = fc, ea = fc;
-      } else {
-        fa = T(0.5) * fa;  // Illinois: the kept end's value halved
-      }
-      c = x, fc = fx;
-    }
-    const bool use_c = std::abs(fc) <= std::abs(ea);
-    const T f = use_c ? fc : ea;
-    // Next to a fold e moves as the square root of theta's distance to it, and the last ulp
-    // of theta can move it by more than psi_tol: such a root, its bracket collapsed, is
-    // polished on the 7R arm (where the 7R arm is not singular, Newton resolves it).
-    const bool collapsed = !(std::abs(c - a) > T(4) * std::numeric_limits<T>::epsilon() * (T(1) + std::abs(c)));
-    if (std::abs(f) <= T(o_.psi_tol)) {
-      out = {br.b, use_c ? c : a, false};
-      return true;
-    }
-    if (collapsed && std::abs(f) <= T(o_.unresolved)) {
-      out = {br.b, use_c ? c : a, true};
-      return true;
-    }
-    return false;
-  }
-
-  /// The solution of a root: its row (|e| within psi_tol: a twin's too), polished on the 7R
+  /// The solution of a root: its row (|e| within tol: a twin's too), polished on the 7R
   /// arm where the held arm is nominal.
   bool root_row(const Job& job, const Root& r, Q7& q) const {
     const T e = at(job, r.b, r.theta, q);
-    return near_ || r.polish ? std::isfinite(e) && polish(job, q) : std::abs(e) <= T(o_.psi_tol);
+    return near_ || r.polish ? std::isfinite(e) && polish(job, q) : std::abs(e) <= T(o_.tol);
   }
 
   /// The pose's miss as Newton's right-hand side: the tool point's, then the rotation vector
@@ -711,7 +539,7 @@ template <typename Solver, typename T> class SewSearch {
     }
     for (int k = 0; k < 7; ++k) q[k] = wrap(q[k]);
     const Pose<T> X = fwdkin(kin_, q);
-    return reaches(job, X) && std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.psi_tol);
+    return reaches(job, X) && std::abs(wrap(points_.psi(q.data(), X.R, X.p, sew_) - job.psi)) <= T(o_.tol);
   }
 
   /// The geometric Jacobian's 6 rows (tool point velocity, angular velocity) into A's top,
