@@ -44,7 +44,10 @@ def test_core_tests_under_address_and_undefined_behaviour_sanitizers(tmp_path):
         "-DGEOIK_BUILD_TESTS=ON", "-DGEOIK_INSTALL=OFF", "-DGEOIK_SANITIZE=ON")
     run("cmake", "--build", tmp_path, "--parallel", str(os.cpu_count() or 2),
         "--target", "all", "geoik_test_instantiate")
-    out = run("ctest", "--test-dir", tmp_path, "--output-on-failure")
+    # The three programs side by side: 55 s against 72 s one after another (measured here on
+    # an idle machine; the core program alone takes the 55).
+    out = run("ctest", "--test-dir", tmp_path, "--output-on-failure", "--parallel",
+              str(os.cpu_count() or 2))
     assert "100% tests passed" in out and "out of 3" in out  # all three programs
 
 
