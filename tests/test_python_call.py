@@ -12,8 +12,8 @@ import geoik
 from geoik.results import IKSolutions
 
 
-@pytest.fixture(scope="module", params=["ur5e", "kuka_kr6_r900", "aubo_i5"])
-def robot(request):  # exact UR, exact spherical, near
+@pytest.fixture(scope="module", params=["ur5e", "kuka_kr6_r900", "aubo_i5", "fanuc_crx10ia"])
+def robot(request):  # exact UR, exact spherical, near, general 6R
     return geoik.robot(request.param)
 
 
@@ -40,7 +40,11 @@ def test_the_builtin_gives_the_checked_paths_bits(robot):
 def test_options_and_other_inputs_take_the_checked_path(robot):
     q, R, p, T = _pose(robot)
     full = robot.ik(R, p)
-    np.testing.assert_array_equal(robot.ik(R, p, branch=3).q, full.q[3])
+    if robot.family.name == "general_6r":  # rows are solutions, not branches
+        with pytest.raises(ValueError, match="branch"):
+            robot.ik(R, p, branch=3)
+    else:
+        np.testing.assert_array_equal(robot.ik(R, p, branch=3).q, full.q[3])
     np.testing.assert_array_equal(robot.ik(R.tolist(), p.tolist()).q, full.q)  # lists
     np.testing.assert_allclose(robot.ik(R.astype(np.float32), p.astype(np.float32)).q.shape,
                                full.q.shape)

@@ -10,6 +10,10 @@ from . import _validate as v
 from .kinematics import Kinematics
 
 
+# A row of Robot's answer is flagged beyond this pose error (position over the arm's size, or
+# rad): the solver keeps candidates to 1e-9 (a root next to a double one converges slowly).
+EXACT_TOL = 1e-12
+
 # The chains the eigenproblem can be set up on (geoik::General6R::Form): the arm as given,
 # read from the tool back, and each with its loop closed the other way round (joints 6, 1,
 # ..., 5: the pose becomes the link between the chain's joints 1 and 2).
@@ -93,21 +97,34 @@ class CheckedPath:
         return robot._ik_checked
 
 
-class RobotSolver(CheckedPath):
+class RobotSolver:
     """Robot's solver (the calls Robot makes of a family's compiled solver) for a 6R arm no
     family covers: every pose's solutions in max_solutions = 16 rows, sorted, then NaN rows,
     flagged; where no solution reaches the pose, the least-squares one, flagged. Its rows are
-    solutions, not branches (they reorder from pose to pose), so branch= is refused."""
+    solutions, not branches (they reorder from pose to pose), so branch= is refused. One pose
+    reaches C++ in one step (fast_ik: Robot.ik's builtin, bindings/fast_ik.hpp)."""
 
     def __init__(self, kin):
-        self._solver = _general_6r.General6R(kin.H, kin.P, kin.R_6T)
+        self._solver = _general_6r.RobotGeneral6R(kin.H, kin.P, kin.R_6T, v.ROTATION_TOL,
+                                                  EXACT_TOL)
+
+    def ik_one(self, R, p, branch):
+        if branch >= 0:
+            raise ValueError(_NO_BRANCH)
+        return self._solver.ik_one(R, p)
+
+    def fast_ik(self, robot, result_type):
+        return self._solver.fast_ik(robot, result_type)
 
     def ik(self, R, p, valid, threads, branch):
         if branch >= 0:
-            raise ValueError("`branch` is for arms a family solves; this arm is solved by the "
-                             "general 6R method, whose rows are its solutions sorted by angle "
-                             "(they are not branches): call ik(R, p)")
+            raise ValueError(_NO_BRANCH)
         return self._solver.robot_ik(R, p, valid, threads)
+
+
+_NO_BRANCH = ("`branch` is for arms a family solves; this arm is solved by the general 6R "
+              "method, whose rows are its solutions sorted by angle (they are not branches): "
+              "call ik(R, p)")
 
 
 def general_6r_ik(kin, R, p):

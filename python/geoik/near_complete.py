@@ -12,7 +12,7 @@ added after the branches.
 import numpy as np
 
 from . import _general_6r
-from .general_6r_solver import CheckedPath
+from .general_6r_solver import EXACT_TOL, CheckedPath
 from .metrics import wrapped
 
 ROWS = 16         # a general 6R has up to 16 solutions
@@ -20,7 +20,6 @@ SAME_TOL = 1e-7   # rad: a solution this close (every joint, modulo 2pi) to a br
 WRIST_BAND = 0.05  # |wrist measure| (sin of the wrist's angle) below which a pose is also solved
 NEARLY = 1e-3     # a flagged branch this close to its pose (position over the arm's size, or
                   # rad) nearly reaches it (NearFamilySolver's own test of out of reach)
-EXACT_TOL = 1e-12  # the general method's rows flagged beyond this (geoik::General6R::robot_ik)
 
 
 class NearRobotSolver(CheckedPath):
