@@ -140,13 +140,40 @@ template <typename F> struct ExactSolver {
   /// (reversed: seen from the tool, its joints the 7R arm's in reverse): (Q (M, 7), is_ls
   /// (M,)), the held joint at angle; None for a pose ik_one does not take. geoik.seven_dof's
   /// locked= on one pose, with no NumPy in between.
+  /// moved (M (3, 3), m (3,)), an end joint held: this solver is the arm held at 0 and the
+  /// pose moves to it first (geoik.seven_dof._EndLocked): joint 6, R M and p + R m; joint 0,
+  /// M R and M (p - m) + m (m: joint 1's origin). Summed as _EndLocked's NumPy sums (in
+  /// order, no contraction), so a pose gets the same bits alone and in a stack.
   py::object ik_one_locked(const py::handle& R_in, const py::handle& p_in, int joint,
-                           double angle, bool reversed) const {
+                           double angle, bool reversed, const py::object& moved) const {
     static_assert(N == 6, "a 7R arm's joint held leaves a 6R arm");
     if (joint < 0 || joint > 6) throw py::value_error("_core: joint out of range");
     Mat3d R_0T;
     Vec3d p_0T;
     if (!one_pose(R_in, p_in, rotation_tol, R_0T, p_0T)) return py::none();
+    if (!moved.is_none()) {
+      if (joint != 0 && joint != 6) throw py::value_error("_core: moved is for joint 0 or 6");
+      const auto pair = moved.cast<py::tuple>();
+      const Array M_in = pair[0].cast<Array>(), m_in = pair[1].cast<Array>();
+      require_shape(M_in, {3, 3}, "M");
+      const Mat3d Mv = Eigen::Map<const RowMat<3, 3>>(M_in.data());
+      const Vec3d m = vec3(m_in, "m");
+      Mat3d R0;
+      Vec3d p0;
+      for (int i = 0; i < 3; ++i) {
+        for (int k = 0; k < 3; ++k)
+          R0(i, k) = joint == 6
+                         ? R_0T(i, 0) * Mv(0, k) + R_0T(i, 1) * Mv(1, k) + R_0T(i, 2) * Mv(2, k)
+                         : Mv(i, 0) * R_0T(0, k) + Mv(i, 1) * R_0T(1, k) + Mv(i, 2) * R_0T(2, k);
+        if (joint == 6) {
+          p0[i] = p_0T[i] + (R_0T(i, 0) * m[0] + R_0T(i, 1) * m[1] + R_0T(i, 2) * m[2]);
+        } else {
+          const Vec3d d = p_0T - m;
+          p0[i] = (Mv(i, 0) * d[0] + Mv(i, 1) * d[1] + Mv(i, 2) * d[2]) + m[i];
+        }
+      }
+      R_0T = R0, p_0T = p0;
+    }
     if (reversed) {  // the base's pose in the tool frame
       R_0T.transposeInPlace();
       p_0T = -(R_0T * p_0T);
@@ -686,7 +713,7 @@ PYBIND11_MODULE(GEOIK_MODULE, m) {
     py::class_<ExactSolver<F>>(m, exact.c_str())
         .def("ik_one", &ExactSolver<F>::ik_one, py::arg("R"), py::arg("p"), py::arg("branch") = -1)
         .def("ik_one_locked", &ExactSolver<F>::ik_one_locked, py::arg("R"), py::arg("p"),
-             py::arg("joint"), py::arg("angle"), py::arg("reversed"))
+             py::arg("joint"), py::arg("angle"), py::arg("reversed"), py::arg("moved") = py::none())
         .def("fast_ik", &bind_fast_ik<ExactSolver<F>>, py::arg("robot"), py::arg("result_type"))
         .def("ik", &ExactSolver<F>::ik, py::arg("R"), py::arg("p"), py::arg("valid") = py::none(),
              py::arg("threads") = 1, py::arg("branch") = -1);

@@ -404,6 +404,37 @@ def test_a_locked_arm_far_from_its_family_is_solved_by_the_general_method():
         assert joint_gap(sol.q[~sol.is_ls], q[i]).min() < 1e-9, i
 
 
+@pytest.mark.parametrize("name,joint", [("kuka_iiwa14", 6), ("kuka_iiwa14", 0),
+                                        ("franka_panda", 6), ("franka_panda", 0),  # 0: general 6R
+                                        ("kinova_gen3", 0), ("ufactory_xarm7", 6)])  # near
+def test_an_end_joint_lock_moves_the_pose_not_the_arm(name, joint):
+    """An end joint held: one 6R solver for every angle, the pose moved to the arm held at 0
+    (seven_dof._EndLocked). The same rows and flags as the 6R arm built for that angle
+    (locked_kinematics, the per-angle path), within rounding; one pose and a stack of it
+    alike within 1e-13 on an exact arm (as test_locked_one_pose_in_cpp_is_the_stack_in_numpy)."""
+    robot = geoik.robot(name)
+    q = sample_q(robot, 12, np.random.default_rng(51))
+    R, p = robot.fk(q)
+    for i in range(len(q)):
+        angle = q[i, joint]
+        lock = robot._lock(joint, angle)
+        assert isinstance(lock, seven_dof_module._EndLocked)
+        built = seven_dof_module._Locked(robot, joint, angle)  # a 6R Robot for this angle
+        assert built.family.name == lock.family.name and built.reversed == lock.reversed
+        Q, ls = lock.ik_one(R[i], p[i])
+        Q_built, ls_built = built.ik_one(R[i], p[i])
+        assert ls.tolist() == ls_built.tolist()
+        rows = ~np.isnan(Q_built[:, 1])
+        assert (np.isnan(Q[:, 1]) == ~rows).all()  # NaN rows alike
+        assert np.abs(wrapped(Q[rows] - Q_built[rows])).max() < 1e-9
+        # alone (the pose moved in C++, or in Python floats) and in a stack (in NumPy); a near
+        # arm's rows are refined to 1e-12 of its pose from either, so they agree less closely
+        Q_stack, ls_stack = lock.ik(R[i:i + 1], p[i:i + 1])
+        assert ls.tolist() == ls_stack[0].tolist()
+        np.testing.assert_allclose(Q, Q_stack[0], rtol=0, atol=1e-13 if lock.robot.exact else 1e-9)
+        assert joint_gap(Q[~ls], q[i]).min() < 1e-9
+
+
 @pytest.mark.parametrize("name,joint", [("kuka_iiwa14", 6), ("kuka_iiwa14", 2),
                                         ("franka_panda", 6), ("franka_panda", 0)])  # 0: general 6R
 def test_locked_one_pose_in_cpp_is_the_stack_in_numpy(name, joint):

@@ -147,12 +147,114 @@ def lock_classify(kin6):
     return Classification(close[0] if close else None, False, found.fits)
 
 
+class _EndLocked:
+    """The first or last joint of a 7R arm held at `angle`: the 6R arm left is the same at every
+    angle up to where the pose meets it, so one _Locked at angle 0 solves every angle and only
+    the pose moves (families/sew_search.hpp's EndLock in NumPy). Last joint: T = A R7(a) G with
+    G the tool [R_7T, p_7T], the arm at 0 reaches A G = T G^-1 R7(-a) G; first joint: T =
+    R1(a) B about joint 1's origin o_1, the arm at 0 reaches B = R1(-a) T. Building a 6R Robot
+    for each angle (classification, form, solver) took 1.5 to 2.2 ms a call."""
+
+    def __init__(self, base, angle):
+        self._base, self.angle = base, float(angle)
+        self.joint, self.reversed = base.joint, base.reversed
+        self.robot, self.family = base.robot, base.family
+        # maps() for one angle, in its arithmetic (NumPy's sin and cos, the same order)
+        s, c1 = float(np.sin(self.angle)), 1.0 - float(np.cos(self.angle))
+        A, B, u, w = base.moves
+        self._M, self._m = np.eye(3) - s * A + c1 * B, -s * u + c1 * w
+        self._Ml, self._ml = self._M.tolist(), self._m.tolist()
+        self._o1 = base.kin7.P[:, 0].tolist()
+        # for module.cpp's ik_one_locked: (M, m), m joint 1's origin for the first joint
+        self._moved = (np.ascontiguousarray(self._M),
+                       np.ascontiguousarray(self._m if self.joint == 6 else base.kin7.P[:, 0]))
+
+    @staticmethod
+    def maps(base, angles):
+        """(M (K, 3, 3), m (K, 3)) of move() for the angles (K,): R(h, -a) = I - sin(a) K +
+        (1 - cos(a)) K^2 (K = [h]x), two scalars on matrices fixed per joint (base.moves)."""
+        s, c1 = np.sin(angles)[:, None], 1.0 - np.cos(angles)[:, None]
+        A, B, u, w = base.moves
+        M = np.eye(3)[None] - s[:, :, None] * A[None] + c1[:, :, None] * B[None]
+        return M, -s * u[None] + c1 * w[None]
+
+    @staticmethod
+    def move(joint, o_1, R, p, M, m):
+        """The poses R (N, 3, 3), p (N, 3) for the arm held at 0, by M (N or 1, 3, 3) and m
+        (N or 1, 3) of maps: last joint R M, p + R m (M = R_7T^T R(h7, -a) R_7T, m = R_7T^T
+        (R(h7, -a) - I) p_7T); first joint M R, M (p - o_1) + o_1 (M = R(h1, -a)).
+        Elementwise, so that a pose moves to the same bits alone and in a stack (matmul may
+        sum in another order for another N; _pose0_one and module.cpp's ik_one_locked sum
+        in this one)."""
+        if joint == 6:
+            return (R[:, :, :, None] * M[:, None]).sum(axis=2), p + (R * m[:, None]).sum(axis=2)
+        return (M[:, :, :, None] * R[:, None]).sum(axis=2), \
+            (M * (p - o_1)[:, None]).sum(axis=2) + o_1
+
+    @staticmethod
+    def stack(base, R, p, angles):
+        """Every solution of one pose R (3, 3), p (3,) at each angle of angles (K,): (Q (K, M,
+        7), is_ls (K, M)), by one stack solve of the arm held at 0."""
+        M, m = _EndLocked.maps(base, angles)
+        R0, p0 = _EndLocked.move(base.joint, base.kin7.P[:, 0], R[None], p[None], M, m)
+        Q, is_ls = base.ik(np.ascontiguousarray(R0), np.ascontiguousarray(p0))
+        Q[..., base.joint] = angles[:, None]
+        return Q, is_ls
+
+    def ik_one(self, R, p):
+        base = self._base
+        if base._one is not None:  # an exact family's arm: the move and the solve in C++
+            out = base._one(R, p, self.joint, self.angle, self.reversed, self._moved)
+            if out is not None:
+                return out
+        R = np.asarray(R, dtype=float)
+        p = np.asarray(p, dtype=float)
+        if R.shape == (3, 3) and p.shape == (3,):  # in floats, as move() sums (the same bits)
+            R0, p0 = self._pose0_one(R.tolist(), p.tolist())
+        else:  # (the 6R Robot's checks explain)
+            R0, p0 = R, p
+        Q, is_ls = base.ik_one(R0, p0)
+        Q[:, self.joint] = self.angle
+        return Q, is_ls
+
+    def _pose0_one(self, R, p):
+        """move() for one pose in Python floats (lists), summed in its order."""
+        M, m = self._Ml, self._ml
+        if self.joint == 6:
+            R0 = [[R[i][0] * M[0][k] + R[i][1] * M[1][k] + R[i][2] * M[2][k] for k in range(3)]
+                  for i in range(3)]
+            p0 = [p[i] + (R[i][0] * m[0] + R[i][1] * m[1] + R[i][2] * m[2]) for i in range(3)]
+        else:
+            o = self._o1
+            R0 = [[M[i][0] * R[0][k] + M[i][1] * R[1][k] + M[i][2] * R[2][k] for k in range(3)]
+                  for i in range(3)]
+            d = [p[k] - o[k] for k in range(3)]
+            p0 = [(M[i][0] * d[0] + M[i][1] * d[1] + M[i][2] * d[2]) + o[i] for i in range(3)]
+        return np.array(R0), np.array(p0)
+
+    def ik(self, R, p):
+        R0, p0 = self.move(self.joint, self._base.kin7.P[:, 0], R, p, self._M[None], self._m[None])
+        Q, is_ls = self._base.ik(np.ascontiguousarray(R0), np.ascontiguousarray(p0))
+        Q[..., self.joint] = self.angle
+        return Q, is_ls
+
+
 class _Locked:
     """A 7R arm with one joint held: the 6R Robot that solves it, direct or reversed; where
     no registered family fits either (a near one within LOCK_NEAR_GAP), the general 6R method
     (unless families_only, which raises ValueError saying what was found)."""
 
     def __init__(self, robot7, joint, angle, families_only=False):
+        self.kin7 = kin = robot7.kin
+        if joint in (0, 6):  # what _EndLocked's pose maps are made of (its docstring)
+            h = kin.H[:, joint]
+            K = np.array([[0, -h[2], h[1]], [h[2], 0, -h[0]], [-h[1], h[0], 0]])
+            if joint == 6:
+                G_R, G_p = kin.R_6T, kin.P[:, 7]
+                self.moves = (G_R.T @ K @ G_R, G_R.T @ K @ K @ G_R, G_R.T @ K @ G_p,
+                              G_R.T @ K @ K @ G_p)
+            else:
+                self.moves = (K, K @ K, np.zeros(3), np.zeros(3))
         kin6 = locked_kinematics(robot7.kin, joint, angle)
         self.joint, self.angle, self.reversed = joint, float(angle), False
         found = lock_classify(kin6)
@@ -349,6 +451,16 @@ class SevenDofRobot:
 
     def _lock(self, joint, angle):
         key = (joint, float(angle))
+        if joint in (0, 6):  # one 6R solver for every angle, the pose moved to it
+            if (joint, None) not in self._locked:
+                self._locked[joint, None] = _Locked(self, joint, 0.0)
+            if key not in self._locked:
+                if len(self._locked) > 64:
+                    base = self._locked[joint, None]
+                    self._locked.clear()
+                    self._locked[joint, None] = base
+                self._locked[key] = _EndLocked(self._locked[joint, None], angle)
+            return self._locked[key]
         if key not in self._locked:
             if len(self._locked) > 64:
                 self._locked.clear()
@@ -542,13 +654,19 @@ class SevenDofRobot:
 
     def _locked_stack(self, R, p, joint, values):
         """Every solution of one pose at the locked angles values (K,): (Q (K, M, 7),
-        is_ls (K, M)); by one stack solve where the joint is robot.end_lock's."""
+        is_ls (K, M)); by one stack solve where the joint is robot.end_lock's or another end
+        joint (_EndLocked.stack), else one 6R Robot per value."""
         lock = self.end_lock
         if lock is not None and joint == lock.joint:
             K = len(values)
             Q, ok = lock.solve(np.broadcast_to(R, (K, 3, 3)), np.broadcast_to(p, (K, 3)),
                                np.asarray(values, dtype=float), exact=True)
             return Q, ~ok
+        if joint in (0, 6):  # one stack solve of the arm held at 0, the poses moved to it
+            base = self._lock(joint, 0.0)._base
+            return _EndLocked.stack(base, np.asarray(R, dtype=float).reshape(3, 3),
+                                    np.asarray(p, dtype=float).reshape(3),
+                                    np.atleast_1d(np.asarray(values, dtype=float)))
         Qs, Ls = [], []
         for a in values:
             Q, ls = self._lock(joint, a).ik(R[None], p[None])
