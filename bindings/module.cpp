@@ -142,8 +142,8 @@ template <typename F> struct ExactSolver {
   /// locked= on one pose, with no NumPy in between.
   /// moved (M (3, 3), m (3,)), an end joint held: this solver is the arm held at 0 and the
   /// pose moves to it first (geoik.seven_dof._EndLocked): joint 6, R M and p + R m; joint 0,
-  /// M R and M (p - m) + m (m: joint 1's origin). Summed as _EndLocked's NumPy sums (in
-  /// order, no contraction), so a pose gets the same bits alone and in a stack.
+  /// M R and M (p - m) + m (m: joint 1's origin). Each entry summed in the order
+  /// _EndLocked.move sums it (no contraction: -ffp-contract=off).
   py::object ik_one_locked(const py::handle& R_in, const py::handle& p_in, int joint,
                            double angle, bool reversed, const py::object& moved) const {
     static_assert(N == 6, "a 7R arm's joint held leaves a 6R arm");
