@@ -160,17 +160,14 @@ template <typename F> struct ExactSolver {
       const Vec3d m = vec3(m_in, "m");
       Mat3d R0;
       Vec3d p0;
+      const Vec3d d = p_0T - m;  // (joint 0)
       for (int i = 0; i < 3; ++i) {
         for (int k = 0; k < 3; ++k)
           R0(i, k) = joint == 6
                          ? R_0T(i, 0) * Mv(0, k) + R_0T(i, 1) * Mv(1, k) + R_0T(i, 2) * Mv(2, k)
                          : Mv(i, 0) * R_0T(0, k) + Mv(i, 1) * R_0T(1, k) + Mv(i, 2) * R_0T(2, k);
-        if (joint == 6) {
-          p0[i] = p_0T[i] + (R_0T(i, 0) * m[0] + R_0T(i, 1) * m[1] + R_0T(i, 2) * m[2]);
-        } else {
-          const Vec3d d = p_0T - m;
-          p0[i] = (Mv(i, 0) * d[0] + Mv(i, 1) * d[1] + Mv(i, 2) * d[2]) + m[i];
-        }
+        p0[i] = joint == 6 ? p_0T[i] + (R_0T(i, 0) * m[0] + R_0T(i, 1) * m[1] + R_0T(i, 2) * m[2])
+                           : (Mv(i, 0) * d[0] + Mv(i, 1) * d[1] + Mv(i, 2) * d[2]) + m[i];
       }
       R_0T = R0, p_0T = p0;
     }

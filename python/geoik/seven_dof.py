@@ -159,15 +159,11 @@ class _EndLocked:
         self._base, self.angle = base, float(angle)
         self.joint, self.reversed = base.joint, base.reversed
         self.robot, self.family = base.robot, base.family
-        # maps() for one angle, in its arithmetic (NumPy's sin and cos, the same order)
-        s, c1 = float(np.sin(self.angle)), 1.0 - float(np.cos(self.angle))
-        A, B, u, w = base.moves
-        self._M, self._m = np.eye(3) - s * A + c1 * B, -s * u + c1 * w
-        self._Ml, self._ml = self._M.tolist(), self._m.tolist()
-        self._o1 = base.kin7.P[:, 0].tolist()
+        M, m = self.maps(base, np.array([self.angle]))
+        self._M, self._m = M, m  # (1, 3, 3), (1, 3): move()'s for every pose
         # for module.cpp's ik_one_locked: (M, m), m joint 1's origin for the first joint
-        self._moved = (np.ascontiguousarray(self._M),
-                       np.ascontiguousarray(self._m if self.joint == 6 else base.kin7.P[:, 0]))
+        self._moved = (np.ascontiguousarray(M[0]),
+                       np.ascontiguousarray(m[0] if self.joint == 6 else base.kin7.P[:, 0]))
 
     @staticmethod
     def maps(base, angles):
@@ -184,8 +180,7 @@ class _EndLocked:
         (N or 1, 3) of maps: last joint R M, p + R m (M = R_7T^T R(h7, -a) R_7T, m = R_7T^T
         (R(h7, -a) - I) p_7T); first joint M R, M (p - o_1) + o_1 (M = R(h1, -a)).
         Elementwise, so that a pose moves to the same bits alone and in a stack (matmul may
-        sum in another order for another N; _pose0_one and module.cpp's ik_one_locked sum
-        in this one)."""
+        sum in another order for another N; module.cpp's ik_one_locked sums in this one)."""
         if joint == 6:
             return (R[:, :, :, None] * M[:, None]).sum(axis=2), p + (R * m[:, None]).sum(axis=2)
         return (M[:, :, :, None] * R[:, None]).sum(axis=2), \
@@ -209,31 +204,15 @@ class _EndLocked:
                 return out
         R = np.asarray(R, dtype=float)
         p = np.asarray(p, dtype=float)
-        if R.shape == (3, 3) and p.shape == (3,):  # in floats, as move() sums (the same bits)
-            R0, p0 = self._pose0_one(R.tolist(), p.tolist())
-        else:  # (the 6R Robot's checks explain)
-            R0, p0 = R, p
-        Q, is_ls = base.ik_one(R0, p0)
+        if R.shape == (3, 3) and p.shape == (3,):  # as in a stack (the same bits)
+            R0, p0 = self.move(self.joint, base.kin7.P[:, 0], R[None], p[None], self._M, self._m)
+            R, p = R0[0], p0[0]
+        Q, is_ls = base.ik_one(R, p)  # (anything else: the 6R Robot's checks explain)
         Q[:, self.joint] = self.angle
         return Q, is_ls
 
-    def _pose0_one(self, R, p):
-        """move() for one pose in Python floats (lists), summed in its order."""
-        M, m = self._Ml, self._ml
-        if self.joint == 6:
-            R0 = [[R[i][0] * M[0][k] + R[i][1] * M[1][k] + R[i][2] * M[2][k] for k in range(3)]
-                  for i in range(3)]
-            p0 = [p[i] + (R[i][0] * m[0] + R[i][1] * m[1] + R[i][2] * m[2]) for i in range(3)]
-        else:
-            o = self._o1
-            R0 = [[M[i][0] * R[0][k] + M[i][1] * R[1][k] + M[i][2] * R[2][k] for k in range(3)]
-                  for i in range(3)]
-            d = [p[k] - o[k] for k in range(3)]
-            p0 = [(M[i][0] * d[0] + M[i][1] * d[1] + M[i][2] * d[2]) + o[i] for i in range(3)]
-        return np.array(R0), np.array(p0)
-
     def ik(self, R, p):
-        R0, p0 = self.move(self.joint, self._base.kin7.P[:, 0], R, p, self._M[None], self._m[None])
+        R0, p0 = self.move(self.joint, self._base.kin7.P[:, 0], R, p, self._M, self._m)
         Q, is_ls = self._base.ik(np.ascontiguousarray(R0), np.ascontiguousarray(p0))
         Q[..., self.joint] = self.angle
         return Q, is_ls
