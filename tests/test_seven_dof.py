@@ -427,7 +427,7 @@ def test_an_end_joint_lock_moves_the_pose_not_the_arm(name, joint):
         rows = ~np.isnan(Q_built[:, 1])
         assert (np.isnan(Q[:, 1]) == ~rows).all()  # NaN rows alike
         assert np.abs(wrapped(Q[rows] - Q_built[rows])).max() < 1e-9
-        # alone (the pose moved in C++, or in Python floats) and in a stack (in NumPy); a near
+        # alone (the pose moved in C++ on an exact arm) and in a stack (in NumPy); a near
         # arm's rows are refined to 1e-12 of its pose from either, so they agree less closely
         Q_stack, ls_stack = lock.ik(R[i:i + 1], p[i:i + 1])
         assert ls.tolist() == ls_stack[0].tolist()

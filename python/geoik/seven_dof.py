@@ -153,7 +153,7 @@ class _EndLocked:
     the pose moves (families/sew_search.hpp's EndLock in NumPy). Last joint: T = A R7(a) G with
     G the tool [R_7T, p_7T], the arm at 0 reaches A G = T G^-1 R7(-a) G; first joint: T =
     R1(a) B about joint 1's origin o_1, the arm at 0 reaches B = R1(-a) T. Building a 6R Robot
-    for each angle (classification, form, solver) took 1.5 to 2.2 ms a call."""
+    for each angle (classification, form, solver) took 1.2 to 6 ms a call."""
 
     def __init__(self, base, angle):
         self._base, self.angle = base, float(angle)
@@ -303,6 +303,7 @@ class SevenDofRobot:
         self.sew_t = None if sew_t is None else v.fixed(sew_t, "sew_t", (3,))
         self._solvers = {}
         self._locked = {}
+        self._end_bases = {}  # end joint -> its _Locked at 0, which serves every angle
         self.end_lock = None if self.exact else _end_lock(kin)
         searched = self.end_lock is not None and \
             self.end_lock.robot.family.name in SEARCH_FAMILIES
@@ -428,17 +429,19 @@ class SevenDofRobot:
             return IKSolution(Q[:, b].reshape(leading + (7,)), is_ls[:, b].reshape(leading))
         return IKSolutions(Q.reshape(leading + (M, 7)), is_ls.reshape(leading + (M,)))
 
+    def _end_base(self, joint):
+        """The _Locked of end joint `joint` (0 or 6) held at 0, which serves every angle."""
+        if joint not in self._end_bases:
+            self._end_bases[joint] = _Locked(self, joint, 0.0)
+        return self._end_bases[joint]
+
     def _lock(self, joint, angle):
         key = (joint, float(angle))
         if joint in (0, 6):  # one 6R solver for every angle, the pose moved to it
-            if (joint, None) not in self._locked:
-                self._locked[joint, None] = _Locked(self, joint, 0.0)
             if key not in self._locked:
                 if len(self._locked) > 64:
-                    base = self._locked[joint, None]
                     self._locked.clear()
-                    self._locked[joint, None] = base
-                self._locked[key] = _EndLocked(self._locked[joint, None], angle)
+                self._locked[key] = _EndLocked(self._end_base(joint), angle)
             return self._locked[key]
         if key not in self._locked:
             if len(self._locked) > 64:
@@ -642,9 +645,8 @@ class SevenDofRobot:
                                np.asarray(values, dtype=float), exact=True)
             return Q, ~ok
         if joint in (0, 6):  # one stack solve of the arm held at 0, the poses moved to it
-            base = self._lock(joint, 0.0)._base
-            return _EndLocked.stack(base, np.asarray(R, dtype=float).reshape(3, 3),
-                                    np.asarray(p, dtype=float).reshape(3),
+            R1, p1 = np.asarray(R, dtype=float).reshape(3, 3), np.asarray(p, dtype=float).reshape(3)
+            return _EndLocked.stack(self._end_base(joint), R1, p1,
                                     np.atleast_1d(np.asarray(values, dtype=float)))
         Qs, Ls = [], []
         for a in values:
