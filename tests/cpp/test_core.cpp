@@ -434,6 +434,59 @@ void test_closest() {
   CHECK(d.branch == 1 && d.is_ls && d.distance == 0.0, "the nearest least-squares row: %d", d.branch);
 }
 
+// The 7R searches' values on SIMD lanes (limited_distance_lanes, largest_turn_lanes) give
+// the scalar functions' bits, lane by lane, on rows inside, beyond and across the limits (a
+// turn and more, an open side), NaN and infinite rows, for every metric.
+template <typename T> void test_closest_lanes() {
+  using Pk = lanes::Pack<T>;
+  using Q = VecN<T, 7>;
+  constexpr int W = Pk::size;
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<T> U(T(-8), T(8)), u(T(0), T(1));
+  Q seed, lower, upper, w;
+  for (int j = 0; j < 7; ++j) seed[j] = U(rng), lower[j] = -T(0.5) - T(0.6) * T(j), upper[j] = T(0.4) * T(j);
+  lower[2] = -inf, upper[4] = inf, upper[5] = lower[5] + T(7);  // open sides, a turn and more
+  w << T(1), T(0.5), T(2), T(1), T(1.5), T(1), T(0.25);
+  const T outside = T(2) * distance_bound<T, 7>(seed, lower, upper, w);
+  int same = 0, total = 0;
+  for (int pass = 0; pass < 200; ++pass) {
+    std::array<Q, W> a, b;
+    alignas(64) std::array<std::array<T, W>, 7> qa, qb;
+    for (int l = 0; l < W; ++l) {
+      for (int j = 0; j < 7; ++j) {
+        const T span = u(rng) < T(0.5) ? upper[j] - lower[j] : T(16);
+        a[l][j] = std::isfinite(span) ? lower[j] + span * u(rng) - T(0.1) : U(rng);
+        b[l][j] = a[l][j] + (u(rng) - T(0.5)) * T(8);
+      }
+      for (int j = 0; j < 7; ++j)  // on a limit, a turn or so away, within the shifts' slack
+        if (u(rng) < T(0.1) && std::isfinite(upper[j]))
+          a[l][j] = upper[j] + T(2) * pi<T>() * T(int(3 * u(rng)) - 1) + T(2e-12) * (u(rng) - T(0.5));
+      if (u(rng) < T(0.05)) a[l][int(7 * u(rng)) % 7] = nan;
+      if (u(rng) < T(0.05)) b[l][int(7 * u(rng)) % 7] = inf;
+      for (int j = 0; j < 7; ++j) qa[j][l] = a[l][j], qb[j][l] = b[l][j];
+    }
+    std::array<Pk, 7> pa, pb;
+    for (int j = 0; j < 7; ++j) pa[j] = Pk::load(qa[j].data()), pb[j] = Pk::load(qb[j].data());
+    alignas(64) std::array<T, W> turn, dist;
+    largest_turn_lanes<T, 7>(pa.data(), pb.data()).store(turn.data());
+    for (int l = 0; l < W; ++l) {
+      const T t = largest_turn<T, 7>(a[l], b[l]);
+      same += (t == turn[l]) || (t != t && turn[l] != turn[l]);
+      ++total;
+    }
+    for (const JointMetric m : {JointMetric::l1, JointMetric::l2, JointMetric::linf}) {
+      limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, m, w, outside).store(dist.data());
+      for (int l = 0; l < W; ++l) {
+        const T d = limited_distance<T, 7>(a[l], seed, lower, upper, m, w, outside, nullptr);
+        same += (d == dist[l]) || (d != d && dist[l] != dist[l]);
+        ++total;
+      }
+    }
+  }
+  CHECK(same == total, "lanes against scalar: %d of %d values the same", same, total);
+}
+
 // Brent's search: a smooth minimum inside the bracket in a few evaluations (parabolas), a kink
 // by golden sections alone, a function that falls to an end of the bracket, and one whose
 // least is where it turns infinite (a joint leaving its limits): each found to the tolerance.
@@ -627,6 +680,8 @@ namespace geoik { void test_sew_search(); }  // test_sew_search.cpp
 
 int main() {
   test_closest();
+  test_closest_lanes<double>();
+  test_closest_lanes<float>();
   test_branch_sweep();
   test_brent();
   test_half_turn_error();

@@ -68,11 +68,11 @@ bool search_start(const BranchSample<T, N>* before, const BranchSample<T, N>& he
 /// The fine samples between a and z (exclusive, in order) into out, their count returned:
 /// `eval(x, sample)` gives a sample at x; an interval bisected while its ends differ in
 /// having a row or its joints turn by more than tau, to `depth` levels (out holds
-/// 2^depth - 1).
+/// 2^depth - 1). `turn`: largest_turn(a.q, z.q) if the caller has it (NaN: not).
 template <typename T, int N, class Eval>
 int subdivide(const BranchSample<T, N>& a, const BranchSample<T, N>& z, T tau, int depth, Eval& eval,
-              BranchSample<T, N>* out) {
-  const bool split = a.row != z.row || (a.row && largest_turn<T, N>(a.q, z.q) > tau);
+              BranchSample<T, N>* out, T turn = std::numeric_limits<T>::quiet_NaN()) {
+  const bool split = a.row != z.row || (a.row && (turn == turn ? turn : largest_turn<T, N>(a.q, z.q)) > tau);
   if (depth <= 0 || !split) return 0;
   BranchSample<T, N> m;
   eval(T(0.5) * (a.x + z.x), m);
@@ -110,10 +110,13 @@ template <typename T, int C> struct SearchStarts {
 /// Every search start of branch b along a sweep: coarse[0..K-1] at increasing x (cyclic:
 /// x + period follows the last), each interval subdivided (subdivide, into `depth`
 /// levels), each sample tested against its neighbours in the refined order
-/// (search_start); minima into `minima`, dips into `dips`. eval as subdivide's.
+/// (search_start); minima into `minima`, dips into `dips`. eval as subdivide's. turns, if
+/// given: turns[k] = largest_turn from coarse[k] to coarse[(k + 1) % K] where both are rows
+/// (a sweep computes them for every branch at once, largest_turn_lanes).
 template <int depth, typename T, int N, class Eval, class Minima, class Dips>
 void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T period, T tau, T outside, int b,
-                   Eval& eval, Minima& minima, Dips& dips) {
+                   Eval& eval, Minima& minima, Dips& dips, const T* turns = nullptr) {
+  const auto turn = [&](int k) { return turns ? turns[k] : std::numeric_limits<T>::quiet_NaN(); };
   using S = BranchSample<T, N>;
   std::array<S, (1 << depth) - 1> fine, wrap_fine;
   S before{}, here{};  // (copied before they are tested)
@@ -131,14 +134,14 @@ void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T perio
   if (cyclic) {  // the interval from the last sample round to the first, which precedes it
     S last = coarse[K - 1], first = coarse[0];
     last.x -= period;
-    n_wrap = subdivide<T, N>(last, first, tau, depth, eval, wrap_fine.data());
+    n_wrap = subdivide<T, N>(last, first, tau, depth, eval, wrap_fine.data(), turn(K - 1));
     here = n_wrap > 0 ? wrap_fine[n_wrap - 1] : last;
     seen = 1;
   }
   for (int k = 0; k < K; ++k) {
     next(coarse[k]);
     if (k + 1 < K) {
-      const int n_fine = subdivide<T, N>(coarse[k], coarse[k + 1], tau, depth, eval, fine.data());
+      const int n_fine = subdivide<T, N>(coarse[k], coarse[k + 1], tau, depth, eval, fine.data(), turn(k));
       for (int i = 0; i < n_fine; ++i) next(fine[i]);
     }
   }

@@ -3,9 +3,11 @@
 /// ones before least-squares ones (Robot.ik_closest; the MoveIt contract).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "geoik/lanes.hpp"
 #include "geoik/types.hpp"
 
 namespace geoik {
@@ -59,12 +61,27 @@ T limit_violation(const VecN<T, N>& q, const VecN<T, N>& lower, const VecN<T, N>
 /// NaN where a row is NaN.
 template <typename T, int N> T largest_turn(const VecN<T, N>& a, const VecN<T, N>& b) {
   const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi;
-  T g = T(0);
+  T g = T(0), nan = T(0);  // (branch free: a branch a joint mispredicts, and a sweep takes
+                           // this for every interval of every branch)
   for (int j = 0; j < N; ++j) {
     const T d = std::abs(a[j] - b[j] - two_pi * std::nearbyint((a[j] - b[j]) * inv_two_pi));
-    g = d > g || d != d ? d : g;
+    g = std::max(g, d);
+    nan += d - d;  // 0, or NaN once a d is
   }
-  return g;
+  return g + nan;
+}
+
+/// largest_turn of one pair of rows a lane (a[j], b[j], j < N: joint j of each lane's
+/// rows), lane by lane the scalar function's arithmetic, so its bits (NaN's aside).
+template <typename T, int N, typename Pk> Pk largest_turn_lanes(const Pk* a, const Pk* b) {
+  const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi;
+  Pk g = Pk::all(T(0)), nan = Pk::all(T(0));
+  for (int j = 0; j < N; ++j) {
+    const Pk d = lanes::abs(a[j] - b[j] - two_pi * lanes::rint((a[j] - b[j]) * inv_two_pi));
+    g = lanes::max(g, d);
+    nan = nan + (d - d);
+  }
+  return g + nan;
 }
 
 /// An upper bound on the distance (joint_distance, any metric) from seed of any q within the
@@ -108,6 +125,33 @@ T limited_distance(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>
   if (!nearest_shift<T, N>(q, seed, lower, upper, s)) return outside + limit_violation<T, N>(q, lower, upper);
   if (shifted) *shifted = s;
   return joint_distance<T, N>(s - seed, metric, w);
+}
+
+/// limited_distance of one row a lane (q[j], j < N: joint j of each lane's row), lane by lane the
+/// scalar function's arithmetic in its order, so its bits: a search values a stack of rows
+/// at once (a 7R sweep, the rows its lanes refine).
+template <typename T, int N, typename Pk>
+Pk limited_distance_lanes(const Pk* q, const VecN<T, N>& seed, const VecN<T, N>& lower,
+                          const VecN<T, N>& upper, JointMetric metric, const VecN<T, N>& w, T outside) {
+  const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi, slack = T(1e-12);
+  const T edge = T(1e-12) * two_pi;  // limit_violation's slack
+  Pk d = Pk::all(T(0)), v = Pk::all(T(0));
+  Pk fits = lanes::less_equal(Pk::all(T(0)), Pk::all(T(0)));  // nearest_shift finds a shift
+  for (int j = 0; j < N; ++j) {
+    const Pk k_lo = lanes::ceil((lower[j] - q[j]) * inv_two_pi - slack);
+    const Pk k_hi = lanes::floor((upper[j] - q[j]) * inv_two_pi + slack);
+    fits = fits & lanes::less_equal(k_lo, k_hi);
+    const Pk k = lanes::min(lanes::max(lanes::rint((seed[j] - q[j]) * inv_two_pi), k_lo), k_hi);
+    const Pk m = lanes::abs((q[j] + two_pi * k) - seed[j]) * w[j];
+    d = metric == JointMetric::l1 ? d + m : metric == JointMetric::l2 ? d + m * m : lanes::max(d, m);
+    const T width = upper[j] - lower[j];
+    if (!(width < two_pi)) continue;
+    const Pk x = (q[j] - lower[j]) - two_pi * lanes::floor((q[j] - lower[j]) * (T(1) / two_pi));
+    const Pk out = lanes::less(Pk::all(width + edge), x) & lanes::less(x, Pk::all(two_pi - edge));
+    v = lanes::select(out, lanes::max(v, lanes::min(x - width, two_pi - x)), v);
+  }
+  if (metric == JointMetric::l2) d = lanes::sqrt(d);
+  return lanes::select(fits, d, outside + v);
 }
 
 /// The choice among M solutions Q (rows, NaN rows hold none) of one pose: each shifted

@@ -69,6 +69,12 @@ template <typename T, typename P> Pack<T, P> abs(Pack<T, P> a) { return {Eigen::
 template <typename T, typename P> Pack<T, P> min(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmin(a.v, b.v)}; }
 template <typename T, typename P> Pack<T, P> max(Pack<T, P> a, Pack<T, P> b) { return {Eigen::internal::pmax(a.v, b.v)}; }
 
+/// Rounding to an integer per lane: down, up, and to nearest (even on ties; the scalar lane
+/// is std::floor, std::ceil and std::rint, which std::nearbyint equals).
+template <typename T, typename P> Pack<T, P> floor(Pack<T, P> a) { return {Eigen::internal::pfloor(a.v)}; }
+template <typename T, typename P> Pack<T, P> ceil(Pack<T, P> a) { return {Eigen::internal::pceil(a.v)}; }
+template <typename T, typename P> Pack<T, P> rint(Pack<T, P> a) { return {Eigen::internal::print(a.v)}; }
+
 /// a * b + c, fused (one rounding) where the target has FMA: explicitly, in the scalar lane
 /// as in the SIMD ones, so that both round alike (the compiler contracts nothing itself,
 /// -ffp-contract=off).

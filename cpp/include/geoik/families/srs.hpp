@@ -347,16 +347,40 @@ template <typename T> class SRSSolver {
       std::copy(p, p + 3, ps.begin() + 3 * k);
       psis[k] = -pi<T>() + step * T(k);
     }
-    std::array<T, 56 * K> Qs;
+    std::array<T, 56 * K + 56> Qs;  // (the first sample's rows again after the last, for turns)
     std::array<bool, 8 * K> ls;
     solve(K, Rs.data(), ps.data(), psis.data(), Qs.data(), ls.data());
+    std::copy(Qs.begin(), Qs.begin() + 56, Qs.begin() + 56 * K);
     const auto row = [&](int i) { return Q(Eigen::Map<const Q>(Qs.data() + 7 * i)); };  // i = 8 k + b
-    int best = 0;
-    std::array<T, 8 * K> c;
-    for (int i = 0; i < 8 * K; ++i) {
-      c[i] = value(row(i), ls[i], nullptr);
-      if (c[i] < c[best]) best = i;
+    // value on SIMD lanes, a row each (q: joint j of every lane's row; ls: nonzero for a
+    // least-squares row): the same bits.
+    using SIMD = lanes::Pack<T>;
+    constexpr int W = SIMD::size;
+    const auto value_lanes = [&](const SIMD* q, SIMD ls_x) {
+      SIMD finite = lanes::less_equal(SIMD::all(T(0)), SIMD::all(T(0)));
+      for (int j = 0; j < 7; ++j) finite = finite & lanes::less(lanes::abs(q[j]), SIMD::all(inf));
+      const SIMD d = limited_distance_lanes<T, 7>(q, seed, lower, upper, m, weights, outside);
+      const SIMD d_ls = lanes::select(lanes::less(d, SIMD::all(outside)), d + penalty, SIMD::all(inf));
+      const SIMD exact = lanes::less_equal(lanes::abs(ls_x), SIMD::all(T(0)));
+      return lanes::select(finite, lanes::select(exact, d, d_ls), SIMD::all(inf));
+    };
+    // Each row's value, and each branch's turn to the next sample (subdivide's test).
+    static_assert((8 * K) % W == 0, "closest<K>: the sweep's 8 K rows in whole SIMD passes");
+    std::array<T, 8 * K> c, turns;
+    for (int i = 0; i < 8 * K; i += W) {
+      std::array<SIMD, 7> q, q_next;
+      alignas(64) std::array<T, W> ls_i;
+      for (int j = 0; j < 7; ++j) {
+        q[j] = {Eigen::internal::pgather<T, typename SIMD::Packet>(Qs.data() + 7 * i + j, 7)};
+        q_next[j] = {Eigen::internal::pgather<T, typename SIMD::Packet>(Qs.data() + 7 * (i + 8) + j, 7)};
+      }
+      for (int l = 0; l < W; ++l) ls_i[l] = T(ls[i + l]);
+      value_lanes(q.data(), SIMD::load(ls_i.data())).store(c.data() + i);
+      largest_turn_lanes<T, 7>(q.data(), q_next.data()).store(turns.data() + i);
     }
+    int best = 0;
+    for (int i = 1; i < 8 * K; ++i)
+      if (c[i] < c[best]) best = i;
     if (c[best] < outside) offer(row(best), ls[best], best % 8, psis[best / 8]);
     // Each branch's search starts, its intervals bisected where needed (every fine sample an
     // answer as it is).
@@ -369,13 +393,16 @@ template <typename T> class SRSSolver {
       s = {x, q, !ls_x && q.allFinite(), offer(q, ls_x, eval_b, x)};
     };
     std::array<Sample, K> coarse;
+    std::array<T, K> coarse_turns;
     for (int b = 0; b < 8; ++b) {
       for (int k = 0; k < K; ++k) {
         const int i = 8 * k + b;
         coarse[k] = {psis[k], row(i), !ls[i] && row(i).allFinite(), c[i]};
+        coarse_turns[k] = turns[i];
       }
       eval_b = b;
-      branch_starts<sweep_depth>(coarse.data(), K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips);
+      branch_starts<sweep_depth>(coarse.data(), K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips,
+                                 coarse_turns.data());
     }
     minima.keep_best(candidates);
     std::array<SearchStart<T>, 129> starts;
@@ -414,15 +441,10 @@ template <typename T> class SRSSolver {
     // against golden sections' 50 (the iiwa 14, 300 poses); l1 and linf have kinks, where
     // parabolas only slow golden sections down.
     const T tol = T(4e-12);
-    // Brent's search (brent.hpp) on the starts W at a time, one a SIMD lane (lanes past the
-    // starts repeat the batch's first), each on its branch within its bracket, from its
-    // sample's value. A dip's search stops where its violation exceeds its slope bound times
-    // its bracket: the least violation there is above zero.
-    using SIMD = lanes::Pack<T>;
-    constexpr int W = SIMD::size;
+    // Brent's search (brent.hpp) on the starts, one a SIMD lane, each on its branch within
+    // its bracket, from its sample's value. A dip's search stops where its violation exceeds
+    // its slope bound times its bracket: the least violation there is above zero.
     alignas(64) std::array<T, W> xs, fs, br;
-    alignas(64) std::array<std::array<T, W>, 7> qs;
-    alignas(64) std::array<T, W> lss;
     const lanes::PoseIn<T, typename SIMD::Packet> X = [&] {
       lanes::PoseIn<T, typename SIMD::Packet> Y;
       for (int r = 0; r < 3; ++r)
@@ -435,43 +457,50 @@ template <typename T> class SRSSolver {
       lanes::sincos_lanes<T, typename SIMD::Packet, 1>({SIMD::load(x.data())}, cs);
       lanes::SolutionsOut<T, typename SIMD::Packet, 1, 7> o;
       solve_branch_lanes(X, cs[0], SIMD::load(br.data()), o);
-      for (int j = 0; j < 7; ++j) o.q[0][j].store(qs[j].data());
-      o.ls[0].store(lss.data());
-      for (int l = 0; l < W; ++l) {
-        Q q;
-        for (int j = 0; j < 7; ++j) q[j] = qs[j][l];
-        fx[l] = value(q, lss[l] != T(0), nullptr);
-      }
+      value_lanes(o.q[0], o.ls[0]).store(fx.data());
     };
-    for (int first = 0; first < n_cand; first += W) {
-      const int used = std::min(W, n_cand - first);
-      std::array<Brent<T>, W> search;
-      std::array<T, W> bound;
+    // A lane whose search ends takes the next start, so that lanes idle only once the
+    // starts run out (the minima's searches take 30 to 50 evaluations, the dips' about 5:
+    // 4% of a closest against batches of W, measured on the iiwa 14).
+    // Each search's least is offered after them all, in the starts' order (so that of two
+    // equally near the first stays, whichever lane ended first).
+    std::array<Brent<T>, W> search;
+    std::array<T, W> bound;
+    std::array<int, W> taken, job;  // the lane's evaluations so far, and its start
+    std::array<bool, W> busy{};
+    std::array<T, 129> least;  // where each start's search ended (NaN: no window found)
+    xs.fill(T(0)), br.fill(T(0));  // (idle lanes evaluate these)
+    int next = 0;
+    const auto finish = [&](int l) {
+      busy[l] = false;
+      least[job[l]] = search[l].fx < outside ? search[l].x : std::numeric_limits<T>::quiet_NaN();
+    };
+    for (;;) {
+      bool any = false;
       for (int l = 0; l < W; ++l) {
-        const SearchStart<T>& st = starts[first + (l < used ? l : 0)];
-        br[l] = T(st.b), bound[l] = st.slope;
-        search[l] = Brent<T>(st.lo, st.hi, st.x, st.f, tol, metric == 0);
-      }
-      std::array<bool, W> active;
-      for (int it = 0; it < iterations; ++it) {
-        bool any = false;
-        for (int l = 0; l < W; ++l) {
-          active[l] = !dip_exhausted(search[l], bound[l], outside) && search[l].propose(xs[l]);
-          if (!active[l]) xs[l] = search[l].x;
-          any = any || active[l];
+        while (busy[l] || next < n_cand) {
+          if (!busy[l]) {
+            const SearchStart<T>& st = starts[job[l] = next++];
+            br[l] = T(st.b), bound[l] = st.slope, taken[l] = 0, busy[l] = true;
+            search[l] = Brent<T>(st.lo, st.hi, st.x, st.f, tol, metric == 0);
+          }
+          if (taken[l] < iterations && !dip_exhausted(search[l], bound[l], outside) && search[l].propose(xs[l]))
+            break;
+          finish(l);
         }
-        if (!any) break;
-        eval_lanes(xs, fs);
-        for (int l = 0; l < W; ++l)
-          if (active[l]) search[l].take(fs[l]);
+        any = any || busy[l];
       }
-      for (int l = 0; l < used; ++l) {
-        if (!(search[l].fx < outside)) continue;  // a dip with no window found
-        Q q;
-        bool ls_x;
-        solve_branch(R, p, search[l].x, int(br[l]), q, ls_x);
-        offer(q, ls_x, int(br[l]), search[l].x);
-      }
+      if (!any) break;
+      eval_lanes(xs, fs);
+      for (int l = 0; l < W; ++l)
+        if (busy[l]) search[l].take(fs[l]), ++taken[l];
+    }
+    for (int i = 0; i < n_cand; ++i) {
+      if (std::isnan(least[i])) continue;
+      Q q;
+      bool ls_x;
+      solve_branch(R, p, least[i], starts[i].b, q, ls_x);
+      offer(q, ls_x, starts[i].b, least[i]);
     }
     if (out.is_ls) out.distance -= penalty;
     return out;
