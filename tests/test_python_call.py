@@ -73,3 +73,43 @@ def test_a_temporary_robot_lives_through_its_call_and_is_collected():
     del r
     gc.collect()  # the robot and its ik hold each other: the collector frees both
     assert alive() is None
+
+
+def test_srs_ik_closest_of_one_pose_goes_to_cpp_in_one_step(monkeypatch):
+    # One valid float64 pose and seed, the default metric and weights: SRSIK.closest_one,
+    # with the checked path's bits and shapes (the checked path itself taken by weights=).
+    robot = geoik.robot("kuka_iiwa14")
+    rng = np.random.default_rng(3)
+    lo, hi = robot.limits.T
+    cases = []
+    for _ in range(12):
+        q = rng.uniform(lo, hi)
+        R, p = robot.fk(q)
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, p
+        cases.append((R, p, T, np.clip(q + rng.normal(0.0, 0.3, 7), lo, hi)))
+    checked = [robot.ik_closest(R, p, q_seed=s, weights=np.ones(7)) for R, p, _, s in cases]
+    import geoik.seven_dof as seven_dof
+
+    def no_checks(*args, **kwargs):
+        raise AssertionError("the one-step call ran the Python checks")
+
+    monkeypatch.setattr(seven_dof.lim, "check_weights", no_checks)
+    for (R, p, T, s), want in zip(cases, checked):
+        for got in (robot.ik_closest(R, p, q_seed=s), robot.ik_closest(T, q_seed=s)):
+            assert type(got) is type(want) and got.locked_joint == want.locked_joint == -1
+            for a, b in zip(got[:5], want[:5]):
+                assert a.shape == b.shape and a.dtype == b.dtype
+                np.testing.assert_array_equal(a, b)
+    monkeypatch.undo()
+    R, p, T, s = cases[0]
+    np.testing.assert_array_equal(robot.ik_closest(R.tolist(), p.tolist(), q_seed=s.tolist()).q,
+                                  checked[0].q)  # lists: the checked path
+    with pytest.raises(ValueError, match="q_seed"):
+        robot.ik_closest(R, p, q_seed=s[:6])
+    with pytest.raises(ValueError, match="q_seed"):
+        robot.ik_closest(R, p, q_seed=np.where(np.arange(7) == 2, np.nan, s))
+    with pytest.raises(ValueError, match="rotation"):
+        robot.ik_closest(2 * R, p, q_seed=s)
+    with pytest.raises(ValueError, match="metric"):
+        robot.ik_closest(R, p, q_seed=s, metric="max")

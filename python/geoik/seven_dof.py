@@ -541,7 +541,14 @@ class SevenDofRobot:
         solution for goes to the Python search), else in Python (the Gen3 and Rizon 4): sweep
         then REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each
         round 1/8 as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
-        solution fits the limits: q NaN, branch -1, distance inf."""
+        solution fits the limits: q NaN, branch -1, distance inf. On an SRS arm one float64 pose
+        and seed with the default metric, weights and SEW angle go to C++ in one step (the
+        checks below are for everything else; the same answer)."""
+        if self.family is not None and metric == "l2" and weights is None and sew is None:
+            # one valid float64 pose and seed straight to C++ (the checks below otherwise)
+            out = self._srs(None).closest_one(pose, q_seed, self.limits)
+            if out is not None:
+                return IKChoice7(*out, -1)
         weights = lim.check_weights(weights, 7)
         lim.check_metric(metric)
         R, p, leading, _ = pose_in.poses(pose, "raise", False)
