@@ -127,9 +127,9 @@ T limited_distance(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>
   return joint_distance<T, N>(s - seed, metric, w);
 }
 
-/// limited_distance of one row a lane (q[j], j < N: joint j of each lane's row), lane by lane the
-/// scalar function's arithmetic in its order, so its bits: a search values a stack of rows
-/// at once (a 7R sweep, the rows its lanes refine).
+/// limited_distance of one row a lane (q[j], j < N: joint j of each lane's row), lane by
+/// lane the scalar function's arithmetic in its order, so its bits: a search values a stack
+/// of rows at once (a 7R sweep, the rows its lanes refine).
 template <typename T, int N, typename Pk>
 Pk limited_distance_lanes(const Pk* q, const VecN<T, N>& seed, const VecN<T, N>& lower,
                           const VecN<T, N>& upper, JointMetric metric, const VecN<T, N>& w, T outside) {
