@@ -114,20 +114,12 @@ struct SRSIK {
   }
 
   /// ik_closest of one pose with the default metric and weights (l2, ones), in one step from
-  /// Python: pose (R, p) or (T,) as ik_one and the fast ik take them, seed a finite float64
-  /// (7,) array -> (q (7,), is_ls, branch, distance, psi), all but q 0-d arrays, as the
-  /// checked path shapes one pose's; None for anything else (the Python layer then checks).
+  /// Python: one_closest_args's pose and seed -> one_choice's tuple; None for anything else.
   py::object closest_one(const py::tuple& pose, const py::handle& seed_in, const Array& limits) const {
     Mat3d R_0T;
     Vec3d p_0T;
-    const bool taken = pose.size() == 2 ? one_pose(pose[0], pose[1], rotation_tol, R_0T, p_0T)
-                                        : pose.size() == 1 && one_transform(pose[0], rotation_tol, R_0T, p_0T);
-    if (!taken || !py::isinstance<py::array>(seed_in)) return py::none();
-    const auto s = py::reinterpret_borrow<py::array>(seed_in);
-    if (!s.dtype().is(py::dtype::of<double>()) || s.ndim() != 1 || s.shape(0) != 7) return py::none();
     Eigen::Matrix<double, 7, 1> seed;
-    for (int j = 0; j < 7; ++j) seed[j] = *static_cast<const double*>(s.data(j));
-    if (!seed.allFinite()) return py::none();
+    if (!geoik_bindings::one_closest_args(pose, seed_in, rotation_tol, R_0T, p_0T, seed)) return py::none();
     require_shape(limits, {7, 2}, "limits");
     const RowMat<3, 3> R = R_0T;
     const Eigen::Matrix<double, 7, 2> lim = Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data());
@@ -136,15 +128,7 @@ struct SRSIK {
       py::gil_scoped_release release;
       c = solver.closest(R.data(), p_0T.data(), seed, lim, Eigen::Matrix<double, 7, 1>::Ones(), 0);
     }
-    Array q(7);
-    Eigen::Map<Eigen::Matrix<double, 7, 1>>(q.mutable_data()) = c.q;
-    const std::vector<py::ssize_t> scalar;  // 0-d
-    py::array_t<bool> is_ls(scalar);
-    py::array_t<std::int64_t> branch(scalar);
-    Array distance(scalar), psi(scalar);
-    is_ls.mutable_data()[0] = c.is_ls, branch.mutable_data()[0] = c.branch;
-    distance.mutable_data()[0] = c.distance, psi.mutable_data()[0] = c.psi;
-    return py::make_tuple(q, is_ls, branch, distance, psi);
+    return geoik_bindings::one_choice(c.q, c.is_ls, c.branch, c.distance, c.psi);
   }
 
   /// The SEW angle of each q (n, 7): (n,).

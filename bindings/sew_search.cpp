@@ -138,6 +138,31 @@ struct PySearch {
         Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data()), false);
   }
 
+  /// ik_closest of one pose with the default metric and weights (l2, ones), in one step from
+  /// Python: one_closest_args's pose and seed -> one_choice's tuple (psi the answer's SEW
+  /// angle); None for anything else, or where no exact solution fits the limits (the Python
+  /// layer's search takes those).
+  py::object closest_one(const py::tuple& pose, const py::handle& seed_in, const Array& limits,
+                         double rotation_tol) const {
+    Mat3d R_0T;
+    Vec3d p_0T;
+    Q7 seed;
+    if (!geoik_bindings::one_closest_args(pose, seed_in, rotation_tol, R_0T, p_0T, seed)) return py::none();
+    require_shape(limits, {7, 2}, "limits");
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R = R_0T;
+    const Eigen::Matrix<double, 7, 2> lim = Eigen::Map<const Eigen::Matrix<double, 7, 2, Eigen::RowMajor>>(limits.data());
+    Q7 q;
+    int branch;
+    double distance, theta, psi;
+    {
+      py::gil_scoped_release release;
+      s->closest(R.data(), p_0T.data(), seed, lim, Q7::Ones(), JointMetric::l2, q.data(), branch, distance, theta);
+      psi = std::isfinite(distance) ? s->sew_angle(q.data()) : 0.0;
+    }
+    if (!std::isfinite(distance)) return py::none();
+    return geoik_bindings::one_choice(q, false, branch, distance, psi);
+  }
+
   /// ik_closest over the held joint for n poses: R (n, 3, 3), p (n, 3), seed (n, 7), limits
   /// (7, 2), weights (7,), metric "l2", "l1" or "linf" -> (q (n, 7), branch (n,), distance
   /// (n,), theta (n,)).
@@ -193,7 +218,9 @@ PYBIND11_MODULE(_sew_search, m) {
       .def("family", &PySearch::family, py::arg("R"), py::arg("p"), py::arg("theta"),
            py::arg("limits"), py::arg("rotation_tol"))
       .def("closest", &PySearch::closest, py::arg("R"), py::arg("p"), py::arg("seed"), py::arg("limits"),
-           py::arg("weights"), py::arg("metric"));
+           py::arg("weights"), py::arg("metric"))
+      .def("closest_one", &PySearch::closest_one, py::arg("pose"), py::arg("seed"), py::arg("limits"),
+           py::arg("rotation_tol"));
   // sew_search(family, H6, P6, R6: the held arm in its family's form; joint, reversed, h, p,
   // R_7T: the lock; H, P, R_7T: the 7R arm; sew, r, t; near; samples)
   m.def("sew_search", [](const std::string& family, const Array& H6, const Array& P6,

@@ -75,10 +75,12 @@ def test_a_temporary_robot_lives_through_its_call_and_is_collected():
     assert alive() is None
 
 
-def test_srs_ik_closest_of_one_pose_goes_to_cpp_in_one_step(monkeypatch):
-    # One valid float64 pose and seed, the default metric and weights: SRSIK.closest_one,
-    # with the checked path's bits and shapes (the checked path itself taken by weights=).
-    robot = geoik.robot("kuka_iiwa14")
+@pytest.mark.parametrize("name", ["kuka_iiwa14", "franka_panda"])  # SRS, the search over q7
+def test_ik_closest_of_one_pose_goes_to_cpp_in_one_step(monkeypatch, name):
+    # One valid float64 pose and seed, the default metric and weights: closest_one (the SRS
+    # solver's, the search's), with the checked path's bits, shapes and dtypes (the checked
+    # path itself taken by weights=).
+    robot = geoik.robot(name)
     rng = np.random.default_rng(3)
     lo, hi = robot.limits.T
     cases = []
@@ -97,7 +99,8 @@ def test_srs_ik_closest_of_one_pose_goes_to_cpp_in_one_step(monkeypatch):
     monkeypatch.setattr(seven_dof.lim, "check_weights", no_checks)
     for (R, p, T, s), want in zip(cases, checked):
         for got in (robot.ik_closest(R, p, q_seed=s), robot.ik_closest(T, q_seed=s)):
-            assert type(got) is type(want) and got.locked_joint == want.locked_joint == -1
+            assert type(got) is type(want) and got.locked_joint == want.locked_joint
+            assert want.locked_joint == (-1 if robot.family is not None else 6)
             for a, b in zip(got[:5], want[:5]):
                 assert a.shape == b.shape and a.dtype == b.dtype
                 np.testing.assert_array_equal(a, b)

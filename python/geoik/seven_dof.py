@@ -541,14 +541,16 @@ class SevenDofRobot:
         solution for goes to the Python search), else in Python (the Gen3 and Rizon 4): sweep
         then REFINE_ROUNDS rounds of REFINE_SAMPLES values about the CANDIDATES best, each
         round 1/8 as wide. Returns IKChoice7 (q, is_ls, branch, distance, psi, locked_joint); where no
-        solution fits the limits: q NaN, branch -1, distance inf. On an SRS arm one float64 pose
-        and seed with the default metric, weights and SEW angle go to C++ in one step (the
-        checks below are for everything else; the same answer)."""
-        if self.family is not None and metric == "l2" and weights is None and sew is None:
+        solution fits the limits: q NaN, branch -1, distance inf. On the arms searched in C++
+        one float64 pose and seed with the default metric, weights and SEW angle go to C++ in
+        one step (the checks below are for everything else; the same answer)."""
+        if metric == "l2" and weights is None and sew is None and (
+                self.family is not None or self.psi_method == "search"):
             # one valid float64 pose and seed straight to C++ (the checks below otherwise)
-            out = self._srs(None).closest_one(pose, q_seed, self.limits)
+            out = (self._srs(None) if self.family is not None else self._psi_solver(None)).closest_one(
+                pose, q_seed, self.limits)
             if out is not None:
-                return IKChoice7(*out, -1)
+                return IKChoice7(*out, -1 if self.family is not None else self._lock_joint())
         weights = lim.check_weights(weights, 7)
         lim.check_metric(metric)
         R, p, leading, _ = pose_in.poses(pose, "raise", False)
@@ -585,7 +587,8 @@ class SevenDofRobot:
             found = np.isfinite(q[:, 0])
             if found.any():
                 psi[found] = self.sew_angle(q[found], sew)
-        return IKChoice7(shape(q, (7,)), shape(ls), shape(br), shape(dist), shape(psi), joint)
+        return IKChoice7(shape(q, (7,)), shape(ls), shape(np.asarray(br, dtype=int)), shape(dist), shape(psi),
+                         joint)
 
     def _closest_one(self, R, p, seed, metric, weights, sew, joint):
         cost = lambda Q: lim.nearest_distance(Q, seed, self.limits, metric, weights)

@@ -130,6 +130,12 @@ class PsiSearch:
         unless R and p are float64 arrays of a pose (rotation within ROTATION_TOL)."""
         return self._search.family(R, p, theta, limits, ROTATION_TOL)
 
+    def closest_one(self, pose, seed, limits):
+        """ik_closest of one pose in one step (l2, unit weights): IKChoice7's first five
+        fields, or None unless pose is a float64 (R, p) or (T,) within ROTATION_TOL and seed
+        a finite float64 (7,) array, or where no exact solution fits the limits."""
+        return self._search.closest_one(pose, seed, limits, ROTATION_TOL)
+
     def closest(self, R, p, seeds, limits, weights, metric):
         """ik_closest over the held joint (sew_search.hpp's closest; exact held arms):
         (q (n, 7), branch (n,), distance (n,), held angle (n,)); distance inf where no exact
