@@ -35,31 +35,44 @@ template <typename T, typename P = typename Pack<T>::Packet> struct FramesLanes 
   PoseLanes<T, P> tool;
 };
 
-/// The joint axes and origins at q, and the tool pose, per lane: the walk of fwdkin, keeping
-/// each axis and origin on the way.
-template <typename T, typename P> FramesLanes<T, P> frames(const Kinematics<T>& kin, const Joints<T, P>& q) {
+/// The walk of fwdkin per lane over N joints: joint(j, h, o) with joint j+1's axis and origin
+/// on the way, then the tool pose.
+template <typename T, typename P, int N, class Joint>
+PoseLanes<T, P> walk(const Kinematics<T, N>& kin, const std::array<Pack<T, P>, std::size_t(N)>& q, Joint&& joint) {
   using Pk = Pack<T, P>;
-  FramesLanes<T, P> f;
   const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
   Rot<T, P> R{{{one, zero, zero}, {zero, one, zero}, {zero, zero, one}}};
   V3<T, P> p = V3<T, P>::all(kin.P.col(0));
-  std::array<CS<T, P>, 6> c;
+  std::array<CS<T, P>, N> c;
   sincos_lanes(q, c);
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < N; ++j) {
     const Vec3<T> k = kin.H.col(j);
     const CS<T, P>& cs = c[j];
-    f.h[j] = apply(R, k);
-    f.o[j] = p;
+    joint(j, apply(R, k), p);
     // Each row r becomes r R(k, q) = c r + s (r x k) + (1 - c)(r.k) k: Rodrigues with -s.
     for (auto& r : R.row) r = rotate(k, cs.inverse(), r);
     p = p + apply(R, Vec3<T>(kin.P.col(j + 1)));
   }
+  PoseLanes<T, P> tool;
   for (int i = 0; i < 3; ++i)  // R R_6T, row by row
-    f.tool.R.row[i] = {dot(Vec3<T>(kin.R_6T.col(0)), R.row[i]),
-                       dot(Vec3<T>(kin.R_6T.col(1)), R.row[i]),
-                       dot(Vec3<T>(kin.R_6T.col(2)), R.row[i])};
-  f.tool.p = p;
+    tool.R.row[i] = {dot(Vec3<T>(kin.R_6T.col(0)), R.row[i]), dot(Vec3<T>(kin.R_6T.col(1)), R.row[i]),
+                     dot(Vec3<T>(kin.R_6T.col(2)), R.row[i])};
+  tool.p = p;
+  return tool;
+}
+
+/// The joint axes and origins at q, and the tool pose, per lane: the walk of fwdkin, keeping
+/// each axis and origin on the way.
+template <typename T, typename P> FramesLanes<T, P> frames(const Kinematics<T>& kin, const Joints<T, P>& q) {
+  FramesLanes<T, P> f;
+  f.tool = walk(kin, q, [&](int j, const V3<T, P>& h, const V3<T, P>& o) { f.h[j] = h, f.o[j] = o; });
   return f;
+}
+
+/// The tool pose at q per lane, any number of joints (fwdkin's walk, to rounding).
+template <typename T, typename P, int N>
+PoseLanes<T, P> fwdkin_lanes(const Kinematics<T, N>& kin, const std::array<Pack<T, P>, std::size_t(N)>& q) {
+  return walk(kin, q, [](int, const V3<T, P>&, const V3<T, P>&) {});
 }
 
 }  // namespace lanes

@@ -36,6 +36,7 @@
 #include "geoik/closest.hpp"
 #include "geoik/families/srs.hpp"
 #include "geoik/family.hpp"
+#include "geoik/frames.hpp"
 #include "geoik/kinematics.hpp"
 #include "geoik/lane_io.hpp"
 #include "geoik/lu.hpp"
@@ -197,14 +198,38 @@ template <typename Solver, typename T> class SewSearch {
       std::array<T, 6 * M * max_samples> Q6;
       std::array<bool, M * max_samples> ls;
       rows6(job, th.data(), N, Q6.data(), ls.data());
+      // How far each row that misses the pose misses it: W rows at a time on SIMD lanes
+      // (602 of a Panda solve's 652 residuals were these, each a scalar 7R fwdkin).
+      using SIMD = lanes::Pack<T>;
+      constexpr int W = SIMD::size;
+      alignas(64) std::array<std::array<T, W>, 7> q_miss;
+      alignas(64) std::array<T, W> r_miss;
+      std::array<T*, W> to;
+      int n_miss = 0;
+      const auto flush = [&] {
+        if (n_miss == 0) return;
+        std::array<SIMD, 7> q;
+        for (int j = 0; j < 7; ++j) {
+          for (int l = n_miss; l < W; ++l) q_miss[j][l] = q_miss[j][0];
+          q[j] = SIMD::load(q_miss[j].data());
+        }
+        residual_lanes(job, q).store(r_miss.data());
+        for (int l = 0; l < n_miss; ++l) *to[l] = r_miss[l];
+        n_miss = 0;
+      };
       for (int k = 0; k < N; ++k)
         for (int b = 0; b < M; ++b) {
           Q7 q;
           const T* q6 = Q6.data() + 6 * (M * k + b);
           const bool ok = assemble(q6, ls[M * k + b], th[k], q);
           e[b][k] = ok ? err(job, q) : nan;
-          res[b][k] = ok ? T(0) : assemble(q6, false, th[k], q) ? residual(job, q) : inf;
+          res[b][k] = ok ? T(0) : inf;
+          if (ok || !assemble(q6, false, th[k], q)) continue;
+          for (int j = 0; j < 7; ++j) q_miss[j][n_miss] = q[j];
+          to[n_miss++] = &res[b][k];
+          if (n_miss == W) flush();
         }
+      flush();
       for (int b = 0; b < M; ++b) e[b][N] = e[b][0], res[b][N] = res[b][0];
     }
     // A branch whose e equals another's at every sample (a wrist-flip pair: the flip leaves
@@ -434,6 +459,21 @@ template <typename Solver, typename T> class SewSearch {
   T residual(const Job& job, const Q7& q) const {
     const Pose<T> X = fwdkin(kin_, q);
     return (X.p - job.p).norm() / size_ + (X.R - job.R).cwiseAbs().maxCoeff();
+  }
+
+  /// residual of one row a lane (fwdkin_lanes: to rounding the scalar's).
+  lanes::Pack<T> residual_lanes(const Job& job, const std::array<lanes::Pack<T>, 7>& q) const {
+    using SIMD = lanes::Pack<T>;
+    const lanes::PoseLanes<T, typename SIMD::Packet> X = lanes::fwdkin_lanes(kin_, q);
+    const lanes::V3<T, typename SIMD::Packet> d = X.p - lanes::V3<T, typename SIMD::Packet>::all(job.p);
+    SIMD worst = SIMD::all(T(0));
+    for (int r = 0; r < 3; ++r) {
+      const lanes::V3<T, typename SIMD::Packet>& row = X.R.row[r];
+      worst = lanes::max(worst, lanes::abs(row.x - job.R(r, 0)));
+      worst = lanes::max(worst, lanes::abs(row.y - job.R(r, 1)));
+      worst = lanes::max(worst, lanes::abs(row.z - job.R(r, 2)));
+    }
+    return lanes::sqrt(lanes::dot(d, d)) / size_ + worst;
   }
 
   T err(const Job& job, const Q7& q) const {
