@@ -73,6 +73,20 @@ template <typename F, typename T> void test_stack() {
     CHECK(differ == 0, "%s branch %d alone: %d values differ from the stack's solution", F::name,
           b, differ);
   }
+  // A branch of its own for each pose (a search's points side by side): each row the one
+  // branch alone gives.
+  {
+    std::vector<int> branch(n);
+    for (int i = 0; i < n; ++i) branch[i] = int(rng() % M);
+    lanes::solve_branches(solver, n, R.data(), p.data(), branch.data(), Qb.data(), lsb.get());
+    int differ = 0;
+    for (int i = 0; i < n; ++i) {
+      differ += lsb[i] != ls[M * i + branch[i]];
+      for (int k = 0; k < D; ++k) differ += !same(Qb[D * i + k], Q[M * D * i + D * branch[i] + k]);
+    }
+    CHECK(differ == 0, "%s: %d values of a branch each differ from the stack's solutions", F::name,
+          differ);
+  }
   for (int j = 0; j < M; ++j) {
     CHECK(std::isnan(Q[M * D * 5 + D * j]) && ls[M * 5 + j], "NaN pose: solution %d", j);
     bool finite = true;

@@ -87,6 +87,44 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
   }
 }
 
+/// n poses, each with its own branch (R (n, 3, 3), p (n, 3), branch (n,) in [0, M)): the
+/// one solution q (n, N) and its least-squares flag, W poses a pass on SIMD lanes, the last
+/// pass padded with copies of its last pose. A search's points on several branches at once;
+/// each row has the bits solve_poses gives it (a pose in a stack, one branch alone). A pose
+/// with a non-finite entry gets a NaN row, flagged. No heap allocation.
+template <typename Solver, typename T>
+void solve_branches(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
+                    const int* branch, T* q, bool* is_ls) {
+  using SIMD = Pack<T>;
+  constexpr int W = SIMD::size, N = Solver::dof;
+  for (std::ptrdiff_t i0 = 0; i0 < n; i0 += W) {
+    const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
+    alignas(64) std::array<T, W> lane;
+    const auto gather = [&](const T* base, int stride, int k) {
+      for (int j = 0; j < W; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
+      return SIMD::load(lane.data());
+    };
+    PoseIn<T> X;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c);
+    X.p = {gather(p, 3, 0), gather(p, 3, 1), gather(p, 3, 2)};
+    for (int j = 0; j < W; ++j) lane[j] = T(branch[i0 + std::min(j, m - 1)]);
+    const SIMD b = SIMD::load(lane.data());
+    alignas(64) std::array<T, W> ok, ls;
+    alignas(64) std::array<std::array<T, W>, N> Q;
+    finite(X).store(ok.data());
+    SolutionsOut<T, typename SIMD::Packet, 1, N> out;
+    solver.solve_branch_lanes(X, b, out);
+    for (int k = 0; k < N; ++k) out.q[0][k].store(Q[k].data());
+    out.ls[0].store(ls.data());
+    for (int j = 0; j < m; ++j) {
+      const bool good = ok[j] != T(0);
+      for (int k = 0; k < N; ++k) q[N * (i0 + j) + k] = good ? Q[k][j] : std::numeric_limits<T>::quiet_NaN();
+      is_ls[i0 + j] = !good || ls[j] != T(0);
+    }
+  }
+}
+
 /// Whether Solver's lanes each run one scalar chain on their own pose (Solver::scalar_chain,
 /// as the three-parallel family's): such a solver gives one pose all its rows in one lane.
 template <typename S, typename = void> struct scalar_chain : std::false_type {};

@@ -17,8 +17,9 @@
 ///      pi/2 written 1.5708) the held arm is the family's nominal one and each root is then
 ///      polished by Newton on the 7R arm itself (6 pose equations and psi's);
 ///   5. roots within 1e-7 rad merged, sorted by the held joint; 16 rows, then NaN, flagged.
-/// No heap; scalar code around the family's lane solves, so a pose's answer is the same bits
-/// alone and in a stack.
+/// No heap. The root search's points are solved side by side on SIMD lanes, each on its own
+/// branch; a pose's search depends on that pose alone, so its answer is the same bits alone
+/// and in a stack.
 #pragma once
 
 #include "geoik/detail/warnings_push.hpp"  // packet types as template arguments
@@ -67,23 +68,45 @@ template <typename T> class SewPoints {
   const Vec3<T>& S() const { return S_; }
   const Vec3<T>& w_T() const { return w_T_; }
 
-  /// E at q (its first three joints).
-  Vec3<T> E(const T* q) const {
-    Vec3<T> v = P_.col(3);
-    for (int j = 2; j >= 0; --j) v = Vec3<T>(P_.col(j)) + rot<T>(Vec3<T>(H_.col(j)), q[j]) * v;
-    return v;
+  /// The frame psi is measured in at a tool pose: the Sew reference axes x, y about
+  /// e = (W - S)/|W - S|; ok false where W is at S. Fixed by the pose alone, so a search
+  /// takes it once for all its rows.
+  struct Frame {
+    Vec3<T> x, y;
+    bool ok;
+  };
+  Frame frame(const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Sew<T>& sew) const {
+    const Vec3<T> d = p_0T + R_0T * w_T_ - S_;
+    const T n = d.norm();
+    if (!(n > tiny())) return {Vec3<T>::Zero(), Vec3<T>::Zero(), false};
+    lanes::V3<T, T> e = lanes::V3<T, T>::all(Vec3<T>(d / n)), xs, ys;
+    sew.axes(e, xs, ys);
+    return {Vec3<T>(xs.x.v, xs.y.v, xs.z.v), Vec3<T>(ys.x.v, ys.y.v, ys.z.v), true};
+  }
+
+  /// psi in a pose's frame per lane, q joints 1 to 3 of each lane's row (E through them):
+  /// the scalar psi is its one-lane form, so a row's psi has the same bits alone and beside
+  /// others (a search's points side by side).
+  template <typename P>
+  lanes::Pack<T, P> psi_lanes(const std::array<lanes::Pack<T, P>, 3>& q, const Frame& f) const {
+    using V = lanes::V3<T, P>;
+    std::array<lanes::CS<T, P>, 3> cs;
+    lanes::sincos_lanes<T, P, 3>(q, cs);
+    V E = V::all(Vec3<T>(P_.col(3)));  // p_01 + R_01 (p_12 + R_12 (p_23 + R_23 p_3E))
+    for (int j = 2; j >= 0; --j) E = V::all(Vec3<T>(P_.col(j))) + lanes::rotate(Vec3<T>(H_.col(j)), cs[j], E);
+    const V u = E - V::all(S_);
+    return lanes::atan2(lanes::dot(f.y, u), lanes::dot(f.x, u));
+  }
+
+  /// psi of q (7) in its pose's frame.
+  T psi(const T* q, const Frame& f) const {
+    using One = lanes::Pack<T, T>;
+    return f.ok ? psi_lanes<T>({One{q[0]}, One{q[1]}, One{q[2]}}, f).v : std::numeric_limits<T>::quiet_NaN();
   }
 
   /// psi of q (7) whose tool pose is R_0T, p_0T.
   T psi(const T* q, const Mat3<T>& R_0T, const Vec3<T>& p_0T, const Sew<T>& sew) const {
-    const Vec3<T> d = p_0T + R_0T * w_T_ - S_;
-    const T n = d.norm();
-    if (!(n > tiny())) return std::numeric_limits<T>::quiet_NaN();
-    lanes::V3<T, T> e = lanes::V3<T, T>::all(Vec3<T>(d / n)), xs, ys;
-    sew.axes(e, xs, ys);
-    const Vec3<T> u = E(q) - S_;
-    return std::atan2(u.x() * ys.x.v + u.y() * ys.y.v + u.z() * ys.z.v,
-                      u.x() * xs.x.v + u.y() * xs.y.v + u.z() * xs.z.v);
+    return psi(q, frame(R_0T, p_0T, sew));
   }
 
  private:
@@ -187,6 +210,7 @@ template <typename Solver, typename T> class SewSearch {
     std::fill(is_ls, is_ls + rows, true);
     Job job{Eigen::Map<const Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R_in), Vec3<T>(p_in), psi};
     if (!job.R.allFinite() || !job.p.allFinite() || !std::isfinite(psi)) return;
+    job.frame = points_.frame(job.R, job.p, sew_);
     const int N = o_.samples;
     const T h = T(2) * pi<T>() / T(N);
     // 1. every branch at every sample (sample N is sample 0 a turn on)
@@ -217,19 +241,38 @@ template <typename Solver, typename T> class SewSearch {
         for (int l = 0; l < n_miss; ++l) *to[l] = r_miss[l];
         n_miss = 0;
       };
+      // And e of each row that reaches it, W rows at a time (psi_lanes: err's bits).
+      alignas(64) std::array<std::array<T, W>, 3> q_e{};
+      alignas(64) std::array<T, W> psi_e;
+      std::array<T*, W> to_e;
+      int n_e = 0;
+      const auto flush_e = [&] {
+        if (n_e == 0) return;
+        points_.psi_lanes(std::array<SIMD, 3>{SIMD::load(q_e[0].data()), SIMD::load(q_e[1].data()),
+                                              SIMD::load(q_e[2].data())}, job.frame)
+            .store(psi_e.data());
+        for (int l = 0; l < n_e; ++l) *to_e[l] = job.frame.ok ? wrap(psi_e[l] - job.psi) : nan;
+        n_e = 0;
+      };
       for (int k = 0; k < N; ++k)
         for (int b = 0; b < M; ++b) {
           Q7 q;
           const T* q6 = Q6.data() + 6 * (M * k + b);
           const bool ok = assemble(q6, ls[M * k + b], th[k], q);
-          e[b][k] = ok ? err(job, q) : nan;
+          e[b][k] = nan;
           res[b][k] = ok ? T(0) : inf;
+          if (ok) {
+            for (int j = 0; j < 3; ++j) q_e[j][n_e] = q[j];
+            to_e[n_e++] = &e[b][k];
+            if (n_e == W) flush_e();
+          }
           if (ok || !assemble(q6, false, th[k], q)) continue;
           for (int j = 0; j < 7; ++j) q_miss[j][n_miss] = q[j];
           to[n_miss++] = &res[b][k];
           if (n_miss == W) flush();
         }
       flush();
+      flush_e();
       for (int b = 0; b < M; ++b) e[b][N] = e[b][0], res[b][N] = res[b][0];
     }
     // A branch whose e equals another's at every sample (a wrist-flip pair: the flip leaves
@@ -420,6 +463,7 @@ template <typename Solver, typename T> class SewSearch {
     Mat3<T> R;
     Vec3<T> p;
     T psi;
+    typename SewPoints<T>::Frame frame{};  // psi's at this pose (solve's rows' e)
   };
   using Root = BranchRoot<T>;
   /// The held arm's branches at theta for the root search (branch_roots.hpp's Eval).
@@ -427,6 +471,7 @@ template <typename Solver, typename T> class SewSearch {
     const SewSearch& s;
     const Job& job;
     T at(int b, T theta) const { return s.at(job, b, theta); }
+    void at_batch(const int* b, const T* theta, int n, T* e) const { s.at_batch(job, b, theta, n, e); }
     T miss(int b, T theta, T& e) const {
       T q6[6];
       bool ls;
@@ -476,14 +521,12 @@ template <typename Solver, typename T> class SewSearch {
     return lanes::sqrt(lanes::dot(d, d)) / size_ + worst;
   }
 
-  T err(const Job& job, const Q7& q) const {
-    return wrap(points_.psi(q.data(), job.R, job.p, sew_) - job.psi);
-  }
+  T err(const Job& job, const Q7& q) const { return wrap(points_.psi(q.data(), job.frame) - job.psi); }
 
   /// Every branch of the held arm at theta[0..K): Q6 (K, M, 6), ls (K, M), one stack solve.
   void rows6(const Job& job, const T* theta, int K, T* Q6, bool* ls) const {
-    std::array<T, 9 * max_samples> R6;
-    std::array<T, 3 * max_samples> p6;
+    std::array<T, 9 * max_samples> R6{};  // ({}: GCC's -O3 cannot see that the K rows read are set)
+    std::array<T, 3 * max_samples> p6{};
     for (int k = 0; k < K; ++k) {
       Mat3<T> Rk;
       Vec3<T> pk;
@@ -513,6 +556,47 @@ template <typename Solver, typename T> class SewSearch {
   T at(const Job& job, int b, T theta) const {
     Q7 q;
     return at(job, b, theta, q);
+  }
+
+  /// at() of n (branch, theta) pairs: the held arm's rows W at a time on SIMD lanes, each
+  /// with its own branch (lane_io.hpp's solve_branches: the bits row6 gives it), so that
+  /// the root search's ends, dips and brackets advance side by side.
+  void at_batch(const Job& job, const int* b, const T* theta, int n, T* e) const {
+    constexpr int chunk = 64;
+    std::array<T, 9 * chunk> R6{};  // ({}: GCC's -O3 cannot see that the m rows read are set)
+    std::array<T, 3 * chunk> p6{};
+    std::array<T, 6 * chunk> Q6;
+    std::array<bool, chunk> ls;
+    for (int i0 = 0; i0 < n; i0 += chunk) {
+      const int m = std::min(chunk, n - i0);
+      for (int i = 0; i < m; ++i) {
+        Mat3<T> Rk;
+        Vec3<T> pk;
+        lock_.pose6(job.R, job.p, theta[i0 + i], Rk, pk);
+        Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * i) = Rk;
+        Eigen::Map<Vec3<T>>(p6.data() + 3 * i) = pk;
+      }
+      lanes::solve_branches(solver_, m, R6.data(), p6.data(), b + i0, Q6.data(), ls.data());
+      // e = wrap(psi - job.psi) of each row that reaches the pose, psi W rows at a time.
+      using SIMD = lanes::Pack<T>;
+      constexpr int W = SIMD::size;
+      alignas(64) std::array<std::array<T, chunk + W>, 3> q3{};
+      alignas(64) std::array<T, chunk + W> psi;
+      std::array<bool, chunk> reach;
+      for (int i = 0; i < m; ++i) {
+        Q7 q;
+        reach[i] = assemble(Q6.data() + 6 * i, ls[i], theta[i0 + i], q);
+        if (reach[i])
+          for (int j = 0; j < 3; ++j) q3[j][i] = q[j];
+      }
+      if (job.frame.ok)
+        for (int i = 0; i < m; i += W)
+          points_.psi_lanes(std::array<SIMD, 3>{SIMD::load(q3[0].data() + i), SIMD::load(q3[1].data() + i),
+                                                SIMD::load(q3[2].data() + i)}, job.frame)
+              .store(psi.data() + i);
+      for (int i = 0; i < m; ++i)
+        e[i0 + i] = reach[i] && job.frame.ok ? wrap(psi[i] - job.psi) : std::numeric_limits<T>::quiet_NaN();
+    }
   }
 
   /// The solution of a root: its row (|e| within tol: a twin's too), polished on the 7R

@@ -332,7 +332,8 @@ template <typename T> class SRSSolver {
     };
     Closest out{Q::Constant(std::numeric_limits<T>::quiet_NaN()), true, -1, inf, std::numeric_limits<T>::quiet_NaN()};
     const auto offer = [&](const Q& q, bool ls, int b, T psi) {  // the answer, if nearer; q's value
-      Q s;
+      Q s = q;  // (value writes it where a shift fits, and only then is it kept; GCC's -O3
+                // cannot see that and warns)
       const T d = value(q, ls, &s);
       if (d < outside && d < out.distance) out = {s, ls, b, d, lanes::wrap_to_pi(One{psi}).v};
       return d;
