@@ -394,33 +394,128 @@ template <typename Solver, typename T> class SewSearch {
       c[i].f = c[i].row ? value(c[i].q, nullptr) : inf;
       if (c[i].f < c[best].f) best = i;
     }
-    const auto take = [&](int b, T x, Q7* q_out = nullptr) {  // branch b at x, the answer if nearer; its value
-      T q6[6];
-      bool ls;
-      row6(job, b, x, q6, ls);
+    // Branch b's sample at x from its held-arm row (q6, ls): polished on a near arm, its
+    // value (inf: the row does not reach the pose); with offer, the answer if nearer.
+    const auto sample = [&](int b, T x, const T* q6, bool ls, bool offer, Sample& s) {
       Q7 q, shifted;
       const bool row = assemble(q6, ls, x, q) && (!near_ || polish_held(job, q));
-      if (q_out) *q_out = row ? q : Q7::Constant(nan);
-      if (!row) return inf;  // the row does not reach the pose
-      const T d = value(q, &shifted);
-      if (d < outside && d < out.distance) out = {shifted, b, d, x};
-      return d;
+      s.x = x, s.q = row ? q : Q7::Constant(nan), s.row = s.q.allFinite();
+      s.f = row ? value(q, &shifted) : inf;
+      if (offer && s.f < outside && s.f < out.distance) out = {shifted, b, s.f, x};
+    };
+    const auto take = [&](int b, T x, Q7* q_out = nullptr) {  // branch b at x, the answer if nearer; its value
+      T q6[6];
+      bool ls_x;
+      row6(job, b, x, q6, ls_x);
+      Sample s;
+      sample(b, x, q6, ls_x, true, s);
+      if (q_out) *q_out = s.q;
+      return s.f;
     };
     if (c[best].f < outside) take(best % M, th[best / M]);  // else only the seed's own q7 may fit
+    // The fine samples each branch's bisection will take (branch_sweep.hpp's subdivide, breadth
+    // first: the same intervals split at the same midpoints), every branch at each distinct
+    // midpoint in one stack solve a level: the Panda's 170 one-branch solves a closest fall
+    // at about 48 distinct q7. A stack's row is the bits of its branch alone, so the search
+    // starts below read them as if each had been solved there (and offer them there, in
+    // their order); one the room here did not hold is solved there alone.
+    constexpr int fine_cap = 256;
+    std::array<T, M * K> turns;  // from branch b's sample k to the next: turns[M k + b]
+    turns.fill(nan);
+    std::array<Sample, fine_cap> fine;
+    std::array<std::array<short, fine_cap>, M> fine_of;  // each branch's, in fine
+    std::array<int, M> n_fine_of{};
+    {
+      struct Part {
+        int b, depth;
+        const Sample *a, *z;
+      };
+      std::array<Part, 2 * fine_cap> part, next;
+      std::array<Sample, M> wrap_last;  // the last sample a turn back, before the first
+      std::array<Part, M * K> top;
+      std::array<T, K> mid;
+      std::array<int, 2 * fine_cap> at;  // each split part's midpoint in mid
+      int n_fine = 0, n_part = 0;
+      for (int depth = sweep_depth; depth > 0 && n_fine < fine_cap; --depth) {
+        // this level's parts: at the top every interval of every branch
+        std::array<const Part*, 2 * fine_cap> split;
+        int n_split = 0, n_mid = 0;
+        const auto consider = [&](const Part& q, T turn) {
+          const bool cut = q.a->row != q.z->row || (q.a->row && turn > T(sweep_turn));
+          if (!cut || n_split == int(split.size())) return;
+          const T x = T(0.5) * (q.a->x + q.z->x);
+          int k = 0;
+          while (k < n_mid && mid[k] != x) ++k;
+          if (k == n_mid) {
+            if (n_mid == K) return;
+            mid[n_mid++] = x;
+          }
+          at[n_split] = k, split[n_split++] = &q;
+        };
+        if (depth == sweep_depth) {
+          int n_top = 0;
+          for (int b = 0; b < M; ++b) {
+            for (int k = 0; k + 1 < K; ++k) top[n_top++] = {b, depth, &c[M * k + b], &c[M * (k + 1) + b]};
+            if (cyclic) {
+              wrap_last[b] = c[M * (K - 1) + b];
+              wrap_last[b].x -= T(2) * pi<T>();
+              top[n_top++] = {b, depth, &wrap_last[b], &c[b]};
+            }
+          }
+          for (int i = 0; i < n_top; ++i) {  // (each turn kept for branch_starts)
+            const Part& q = top[i];
+            const int k = int(q.z - c.data()) / M, from = k == 0 ? K - 1 : k - 1;
+            T& turn = turns[M * from + q.b];
+            turn = q.a->row && q.z->row ? largest_turn<T, 7>(q.a->q, q.z->q) : nan;
+            consider(q, turn);
+          }
+        } else {
+          for (int i = 0; i < n_part; ++i)
+            consider(part[i], part[i].a->row ? largest_turn<T, 7>(part[i].a->q, part[i].z->q) : nan);
+        }
+        if (n_split == 0) break;
+        rows6(job, mid.data(), n_mid, Q6.data(), ls.data());
+        int n_next = 0;
+        for (int i = 0; i < n_split && n_fine < fine_cap; ++i) {
+          const Part& q = *split[i];
+          const int k = at[i], b = q.b;
+          Sample& m = fine[n_fine];
+          sample(b, mid[k], Q6.data() + 6 * (M * k + b), ls[M * k + b], false, m);
+          fine_of[b][n_fine_of[b]++] = short(n_fine++);
+          next[n_next++] = {b, depth - 1, q.a, &m};
+          next[n_next++] = {b, depth - 1, &m, q.z};
+        }
+        std::copy(next.begin(), next.begin() + n_next, part.begin());
+        n_part = n_next;
+      }
+    }
     // Each branch's search starts, its intervals bisected where needed (every fine sample an
     // answer as it is).
     SearchStarts<T, 64> minima, dips;
     int eval_b = 0;
     const auto eval = [&](T x, Sample& s) {
+      for (int i = 0; i < n_fine_of[eval_b]; ++i) {
+        const Sample& f = fine[fine_of[eval_b][i]];
+        if (f.x != x) continue;
+        s = f;
+        if (s.f < outside && s.f < out.distance) {  // (as take offers it)
+          Q7 shifted;
+          value(s.q, &shifted);
+          out = {shifted, eval_b, s.f, x};
+        }
+        return;
+      }
       s.x = x;
       s.f = take(eval_b, x, &s.q);
       s.row = s.q.allFinite();
     };
     std::array<Sample, K> coarse;
+    std::array<T, K> coarse_turns;
     for (int b = 0; b < M; ++b) {
       eval_b = b;
-      for (int k = 0; k < K; ++k) coarse[k] = c[M * k + b];
-      branch_starts<sweep_depth>(coarse.data(), K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima, dips);
+      for (int k = 0; k < K; ++k) coarse[k] = c[M * k + b], coarse_turns[k] = turns[M * k + b];
+      branch_starts<sweep_depth>(coarse.data(), K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima, dips,
+                                 coarse_turns.data());
     }
     minima.keep_best(candidates);
     // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2
