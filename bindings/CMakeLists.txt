@@ -30,6 +30,10 @@ foreach(isa IN LISTS isas)
     message(FATAL_ERROR "GEOIK_PYTHON_ISAS: unknown instruction set '${isa}'")
   endif()
   pybind11_add_module(_core_${isa} MODULE module.cpp reach.cpp)
+  # One translation unit (CMake's unity build): the two files share pybind11's, Eigen's and
+  # the families' templates, compiled once so (measured here, the AVX-512 module alone with
+  # its link: 106 CPU-s as two units, 94 as one).
+  set_target_properties(_core_${isa} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_compile_definitions(_core_${isa} PRIVATE GEOIK_MODULE=_core_${isa} GEOIK_ISA="${isa}")
   target_compile_options(_core_${isa} PRIVATE ${GEOIK_ISA_FLAGS_${isa}})
   target_link_libraries(_core_${isa} PRIVATE geoik::geoik Threads::Threads)

@@ -5,7 +5,10 @@
 /// A family missing from the list still works (each file then instantiates its own).
 #pragma once
 
+#include <pybind11/pybind11.h>
+
 #include <cstddef>
+#include <string>
 
 #include <geoik/families.hpp>
 #include <geoik/lane_io.hpp>
@@ -24,3 +27,16 @@
 namespace geoik {
 GEOIK_FAMILY_STACKS(GEOIK_DECLARE_STACK)
 }  // namespace geoik
+
+namespace geoik_bindings {
+
+/// Calls f(Family{}) for the registered family called `name`; ValueError for another name.
+template <typename Fn> void with_family(const std::string& name, Fn&& f) {
+  bool found = false;
+  geoik::for_each_family([&](auto family) {
+    if (!found && name == decltype(family)::name) found = true, f(family);
+  });
+  if (!found) throw pybind11::value_error("_core: unknown family '" + name + "'");
+}
+
+}  // namespace geoik_bindings

@@ -43,6 +43,7 @@ using geoik_bindings::orthonormality_error;
 using geoik_bindings::require_shape;
 using geoik_bindings::RowMat;
 using geoik_bindings::vec3;
+using geoik_bindings::with_family;
 
 template <int N> py::tuple to_numpy(const Kinematics<double, N>& kin) {
   Array H({3, N}), P({3, N + 1}), R({3, 3});
@@ -75,15 +76,6 @@ template <int N> py::tuple fwdkin_batch(const Kinematics<double, N>& kin, const 
     }
   }
   return py::make_tuple(R, p);
-}
-
-/// Calls f(Family{}) for the registered family called `name`; ValueError for another name.
-template <typename Fn> void with_family(const std::string& name, Fn&& f) {
-  bool found = false;
-  for_each_family([&](auto family) {
-    if (!found && name == decltype(family)::name) found = true, f(family);
-  });
-  if (!found) throw py::value_error("_core: unknown family '" + name + "'");
 }
 
 /// FastIk's solve for a solver type S (ExactSolver or NearSolver): (R, p) or (T).

@@ -28,6 +28,7 @@ namespace {
 using geoik_bindings::Array;
 using geoik_bindings::kinematics;
 using geoik_bindings::RowMat;
+using geoik_bindings::with_family;
 using Flags = py::array_t<bool, py::array::c_style | py::array::forcecast>;
 constexpr double two_pi = 2 * 3.14159265358979323846, inv_two_pi = 1 / two_pi;
 
@@ -181,15 +182,6 @@ template <typename F> void parallel(py::ssize_t n, int threads, py::ssize_t min_
   for (py::ssize_t t = 1; t < k; ++t) pool.emplace_back(f, n * t / k, n * (t + 1) / k);
   f(py::ssize_t(0), n / k);
   for (auto& th : pool) th.join();
-}
-
-/// Calls f(Family{}) for the registered family `name`.
-template <typename Fn> void with_family(const std::string& name, Fn&& f) {
-  bool found = false;
-  for_each_family([&](auto family) {
-    if (!found && name == decltype(family)::name) found = true, f(family);
-  });
-  if (!found) throw py::value_error("_core: unknown family '" + name + "'");
 }
 
 /// The reachability map's kernel: every voxel centre (n, 3) with every orientation (K, 3, 3)
