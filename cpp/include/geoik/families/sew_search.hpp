@@ -135,19 +135,41 @@ template <typename T> struct EndLock {
   Vec3<T> p = Vec3<T>::Zero();  // p_7T (joint 6) or p_01 (joint 0)
   Mat3<T> R_7T = Mat3<T>::Identity();
 
+  /// The held arm's pose per lane, theta per lane (R6 by rows): the search's points side by
+  /// side. pose6 is its one-lane form, so a row's pose has the same bits alone and beside
+  /// others.
+  template <typename P>
+  void pose6_lanes(const Mat3<T>& R, const Vec3<T>& p_0T, lanes::Pack<T, P> theta, lanes::V3<T, P> (&R6)[3],
+                   lanes::V3<T, P>& p6) const {
+    using V = lanes::V3<T, P>;
+    using Pk = lanes::Pack<T, P>;
+    std::array<lanes::CS<T, P>, 1> cs;
+    lanes::sincos_lanes<T, P, 1>({theta}, cs);
+    if (joint == 6) {  // R6 = (R R_7T^T) A^T: its row i is A applied to row i of R R_7T^T
+      const Mat3<T> C = R * R_7T.transpose();
+      for (int i = 0; i < 3; ++i) R6[i] = lanes::rotate(h, cs[0], Vec3<T>(C.row(i).transpose()));
+      const V Ap = lanes::rotate(h, cs[0], p);
+      p6 = {Pk::all(p_0T.x()) - lanes::dot(R6[0], Ap), Pk::all(p_0T.y()) - lanes::dot(R6[1], Ap),
+            Pk::all(p_0T.z()) - lanes::dot(R6[2], Ap)};
+    } else {  // R6 = A^T R: its column j is A^T applied to column j of R
+      V col[3];
+      for (int j = 0; j < 3; ++j) col[j] = lanes::rotate(h, cs[0].inverse(), Vec3<T>(R.col(j)));
+      R6[0] = {col[0].x, col[1].x, col[2].x}, R6[1] = {col[0].y, col[1].y, col[2].y};
+      R6[2] = {col[0].z, col[1].z, col[2].z};
+      p6 = lanes::rotate(h, cs[0].inverse(), Vec3<T>(p_0T - p));
+    }
+    if (reversed) {  // the base's pose in the tool frame: R6^T, -R6^T p6
+      const V c0 = R6[0], c1 = R6[1], c2 = R6[2];
+      R6[0] = {c0.x, c1.x, c2.x}, R6[1] = {c0.y, c1.y, c2.y}, R6[2] = {c0.z, c1.z, c2.z};
+      p6 = {-lanes::dot(R6[0], p6), -lanes::dot(R6[1], p6), -lanes::dot(R6[2], p6)};
+    }
+  }
+
   void pose6(const Mat3<T>& R, const Vec3<T>& p_0T, T theta, Mat3<T>& R6, Vec3<T>& p6) const {
-    const Mat3<T> A = rot<T>(h, theta);
-    if (joint == 6) {
-      R6 = R * (A * R_7T).transpose();
-      p6 = p_0T - R6 * (A * p);
-    } else {
-      R6 = A.transpose() * R;
-      p6 = A.transpose() * (p_0T - p);
-    }
-    if (reversed) {
-      R6.transposeInPlace();
-      p6 = -(R6 * p6);
-    }
+    lanes::V3<T, T> r[3], q;
+    pose6_lanes<T>(R, p_0T, lanes::Pack<T, T>{theta}, r, q);
+    for (int i = 0; i < 3; ++i) R6(i, 0) = r[i].x.v, R6(i, 1) = r[i].y.v, R6(i, 2) = r[i].z.v;
+    p6 = Vec3<T>(q.x.v, q.y.v, q.z.v);
   }
 };
 
@@ -618,17 +640,32 @@ template <typename Solver, typename T> class SewSearch {
 
   T err(const Job& job, const Q7& q) const { return wrap(points_.psi(q.data(), job.frame) - job.psi); }
 
+  /// The held arm's poses at theta[0..n): R6 (n, 3, 3) row-major, p6 (n, 3), W at a time on
+  /// SIMD lanes (pose6_lanes: row6's bits).
+  void poses6(const Job& job, const T* theta, int n, T* R6, T* p6) const {
+    using SIMD = lanes::Pack<T>;
+    constexpr int W = SIMD::size;
+    for (int i0 = 0; i0 < n; i0 += W) {
+      const int m = std::min(W, n - i0);
+      alignas(64) std::array<T, W> th;
+      for (int l = 0; l < W; ++l) th[l] = theta[i0 + std::min(l, m - 1)];
+      lanes::V3<T, typename SIMD::Packet> R[3], p;
+      lock_.pose6_lanes(job.R, job.p, SIMD::load(th.data()), R, p);
+      alignas(64) std::array<std::array<T, W>, 12> v;
+      for (int r = 0; r < 3; ++r) R[r].x.store(v[3 * r].data()), R[r].y.store(v[3 * r + 1].data()), R[r].z.store(v[3 * r + 2].data());
+      p.x.store(v[9].data()), p.y.store(v[10].data()), p.z.store(v[11].data());
+      for (int l = 0; l < m; ++l) {
+        for (int k = 0; k < 9; ++k) R6[9 * (i0 + l) + k] = v[k][l];
+        for (int k = 0; k < 3; ++k) p6[3 * (i0 + l) + k] = v[9 + k][l];
+      }
+    }
+  }
+
   /// Every branch of the held arm at theta[0..K): Q6 (K, M, 6), ls (K, M), one stack solve.
   void rows6(const Job& job, const T* theta, int K, T* Q6, bool* ls) const {
     std::array<T, 9 * max_samples> R6{};  // ({}: GCC's -O3 cannot see that the K rows read are set)
     std::array<T, 3 * max_samples> p6{};
-    for (int k = 0; k < K; ++k) {
-      Mat3<T> Rk;
-      Vec3<T> pk;
-      lock_.pose6(job.R, job.p, theta[k], Rk, pk);
-      Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * k) = Rk;
-      Eigen::Map<Vec3<T>>(p6.data() + 3 * k) = pk;
-    }
+    poses6(job, theta, K, R6.data(), p6.data());
     lanes::solve_poses(solver_, K, R6.data(), p6.data(), -1, Q6, ls);
   }
 
@@ -664,13 +701,7 @@ template <typename Solver, typename T> class SewSearch {
     std::array<bool, chunk> ls;
     for (int i0 = 0; i0 < n; i0 += chunk) {
       const int m = std::min(chunk, n - i0);
-      for (int i = 0; i < m; ++i) {
-        Mat3<T> Rk;
-        Vec3<T> pk;
-        lock_.pose6(job.R, job.p, theta[i0 + i], Rk, pk);
-        Eigen::Map<Eigen::Matrix<T, 3, 3, Eigen::RowMajor>>(R6.data() + 9 * i) = Rk;
-        Eigen::Map<Vec3<T>>(p6.data() + 3 * i) = pk;
-      }
+      poses6(job, theta + i0, m, R6.data(), p6.data());
       lanes::solve_branches(solver_, m, R6.data(), p6.data(), b + i0, Q6.data(), ls.data());
       // e = wrap(psi - job.psi) of each row that reaches the pose, psi W rows at a time.
       using SIMD = lanes::Pack<T>;
