@@ -35,6 +35,25 @@ template <typename T, typename P> Pack<T, P> finite(const PoseIn<T, P>& X) {
   return less_equal(sum, zero) & less_equal(zero, sum);  // false for NaN
 }
 
+/// Entry k of rows i0 .. i0 + m of a stack (row i at base[stride i + k]) on W lanes, the
+/// lanes past m padded with row i0 + m - 1: a stack's last pass is solved as the others.
+template <typename T>
+Pack<T> gather(const T* base, int stride, int k, std::ptrdiff_t i0, int m) {
+  using SIMD = Pack<T>;
+  alignas(64) std::array<T, SIMD::size> lane;
+  for (int j = 0; j < SIMD::size; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
+  return SIMD::load(lane.data());
+}
+
+/// Poses i0 .. i0 + m of a stack (R (n, 3, 3) row-major, p (n, 3)) on W lanes, padded so.
+template <typename T> PoseIn<T> gather_poses(const T* R, const T* p, std::ptrdiff_t i0, int m) {
+  PoseIn<T> X;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c, i0, m);
+  X.p = {gather(p, 3, 0, i0, m), gather(p, 3, 1, i0, m), gather(p, 3, 2, i0, m)};
+  return X;
+}
+
 /// Solves one pose (R_0T row-major (3, 3), p_0T (3,)) or n poses (R (n, 3, 3), p (n, 3),
 /// NumPy's C order) with a family solver: Q (n, rows, N) and is_ls (n, rows), rows = M for
 /// every solution (branch < 0) or 1 for solution `branch` alone. A pose with a non-finite
@@ -49,15 +68,7 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
   const int rows = branch < 0 ? M : 1;
   for (std::ptrdiff_t i0 = 0; i0 < n; i0 += W) {
     const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
-    alignas(64) std::array<T, W> lane;
-    const auto gather = [&](const T* base, int stride, int k) {
-      for (int j = 0; j < W; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
-      return SIMD::load(lane.data());
-    };
-    PoseIn<T> X;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c);
-    X.p = {gather(p, 3, 0), gather(p, 3, 1), gather(p, 3, 2)};
+    const PoseIn<T> X = gather_poses(R, p, i0, m);
     alignas(64) std::array<T, W> ok;
     finite(X).store(ok.data());
     alignas(64) std::array<std::array<T, W>, M * N> q;
@@ -99,15 +110,8 @@ void solve_branches(const Solver& solver, std::ptrdiff_t n, const T* R, const T*
   constexpr int W = SIMD::size, N = Solver::dof;
   for (std::ptrdiff_t i0 = 0; i0 < n; i0 += W) {
     const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
+    const PoseIn<T> X = gather_poses(R, p, i0, m);
     alignas(64) std::array<T, W> lane;
-    const auto gather = [&](const T* base, int stride, int k) {
-      for (int j = 0; j < W; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
-      return SIMD::load(lane.data());
-    };
-    PoseIn<T> X;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c);
-    X.p = {gather(p, 3, 0), gather(p, 3, 1), gather(p, 3, 2)};
     for (int j = 0; j < W; ++j) lane[j] = T(branch[i0 + std::min(j, m - 1)]);
     const SIMD b = SIMD::load(lane.data());
     alignas(64) std::array<T, W> ok, ls;

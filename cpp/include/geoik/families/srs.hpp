@@ -516,16 +516,8 @@ template <typename T> class SRSSolver {
     using Pkt = typename SIMD::Packet;
     for (std::ptrdiff_t i0 = 0; i0 < n; i0 += W) {
       const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
-      alignas(64) std::array<T, W> lane;
-      const auto gather = [&](const T* base, int stride, int k) {
-        for (int j = 0; j < W; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
-        return SIMD::load(lane.data());
-      };
-      lanes::PoseIn<T, Pkt> X;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c);
-      X.p = {gather(p, 3, 0), gather(p, 3, 1), gather(p, 3, 2)};
-      const SIMD a = gather(psi, 1, 0);
+      const lanes::PoseIn<T, Pkt> X = lanes::gather_poses(R, p, i0, m);
+      const SIMD a = lanes::gather(psi, 1, 0, i0, m);
       alignas(64) std::array<T, W> ok;
       (lanes::finite(X) & lanes::less_equal(a - a, SIMD::all(T(0)))).store(ok.data());
       std::array<lanes::CS<T, Pkt>, 1> cs;
