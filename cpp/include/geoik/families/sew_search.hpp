@@ -8,11 +8,11 @@
 ///   1. theta at `samples` points round the circle, every branch at each (one stack solve);
 ///   2. a sign change of e along a branch (not the jump where e wraps through pi) brackets a
 ///      root; a local minimum of |e| with no sign change beside it (what two roots between
-///      two samples leave) is searched by rounds of a finer grid for a dip through zero (two
+///      two samples leave) is searched by golden sections for a dip through zero (two
 ///      brackets) or a touch (a double root, kept);
-///   3. where a branch ends between samples, rounds of a finer grid find the end, and the
-///      branch up to there is resampled graded towards it (at a fold the joints move as the
-///      square root of the distance) and scanned as in 2;
+///   3. where a branch ends between samples, bisection finds the end, and the branch up to
+///      there is resampled graded towards it (at a fold the joints move as the square root
+///      of the distance) and scanned as in 2 (branch_roots.hpp: 2 to 4);
 ///   4. each bracket refined by the Illinois method on theta; on a near-family arm (a URDF's
 ///      pi/2 written 1.5708) the held arm is the family's nominal one and each root is then
 ///      polished by Newton on the 7R arm itself (6 pose equations and psi's);
