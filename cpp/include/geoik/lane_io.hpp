@@ -40,18 +40,82 @@ template <typename T, typename P> Pack<T, P> finite(const PoseIn<T, P>& X) {
 template <typename T>
 Pack<T> gather(const T* base, int stride, int k, std::ptrdiff_t i0, int m) {
   using SIMD = Pack<T>;
+  if (m == SIMD::size)  // a full pass: one strided load (W scalar stores and a packet load
+                        // of them stall on store forwarding)
+    return {stride == 1 ? Eigen::internal::ploadu<typename SIMD::Packet>(base + i0 + k)
+                        : Eigen::internal::pgather<T, typename SIMD::Packet>(base + stride * i0 + k, stride)};
   alignas(64) std::array<T, SIMD::size> lane;
   for (int j = 0; j < SIMD::size; ++j) lane[j] = base[stride * (i0 + std::min(j, m - 1)) + k];
   return SIMD::load(lane.data());
 }
 
+/// Rows i0 .. i0 + m of a stack of rows of K entries (row i at base + K i), entry k of each
+/// on W lanes in x[k], padded as gather pads. A full pass loads W entries of each row at a
+/// time and transposes them in registers, where K allows; gathers the rest (a gather of each
+/// entry was 7% of a UR stack's solve on AVX-512).
+template <int K, typename T> void gather_rows(const T* base, std::ptrdiff_t i0, int m, Pack<T> (&x)[K]) {
+  using SIMD = Pack<T>;
+  using P = typename SIMD::Packet;
+  constexpr int W = SIMD::size;
+  int k0 = 0;
+  if constexpr (W > 1 && W <= K) {
+    if (m == W)
+      for (; k0 + W <= K; k0 += W) {
+        Eigen::internal::PacketBlock<P, W> block;
+        for (int j = 0; j < W; ++j) block.packet[j] = Eigen::internal::ploadu<P>(base + K * (i0 + j) + k0);
+        Eigen::internal::ptranspose(block);
+        for (int i = 0; i < W; ++i) x[k0 + i] = {block.packet[i]};
+      }
+  }
+  for (int k = k0; k < K; ++k) x[k] = gather(base, K, k, i0, m);
+}
+
 /// Poses i0 .. i0 + m of a stack (R (n, 3, 3) row-major, p (n, 3)) on W lanes, padded so.
 template <typename T> PoseIn<T> gather_poses(const T* R, const T* p, std::ptrdiff_t i0, int m) {
+  Pack<T> r[9], t[3];
+  gather_rows(R, i0, m, r);
+  gather_rows(p, i0, m, t);
   PoseIn<T> X;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) X.R[r][c] = gather(R, 9, 3 * r + c, i0, m);
-  X.p = {gather(p, 3, 0, i0, m), gather(p, 3, 1, i0, m), gather(p, 3, 2, i0, m)};
+  for (int k = 0; k < 9; ++k) X.R[k / 3][k % 3] = r[k];
+  X.p = {t[0], t[1], t[2]};
   return X;
+}
+
+/// The rows of a pass's first m lanes to a stack: lane j's M solutions (M N entries, in
+/// the order solution, joint) at Q + M N j, their flags at is_ls + M j; a lane whose pose
+/// is not finite (ok false) gets NaN rows, flagged. A full pass goes out W entries of every
+/// lane at a time, by W x W transposes in registers (entry by entry it was a fifth of a UR
+/// stack's solve); the rest entry by entry.
+template <typename T, typename P, int M, int N>
+void put_rows(const SolutionsOut<T, P, M, N>& out, Pack<T, P> ok, int m, T* Q, bool* is_ls) {
+  using Pk = Pack<T, P>;
+  constexpr int W = Pk::size, K = M * N;
+  const Pk nan = Pk::all(std::numeric_limits<T>::quiet_NaN());
+  std::array<Pk, K> v;
+  for (int s = 0; s < M; ++s)
+    for (int k = 0; k < N; ++k) v[N * s + k] = select(ok, out.q[s][k], nan);
+  int done = 0;
+  if constexpr (W > 1) {
+    if (m == W)
+      for (; done + W <= K; done += W) {
+        Eigen::internal::PacketBlock<P, W> block;
+        for (int i = 0; i < W; ++i) block.packet[i] = v[done + i].v;
+        Eigen::internal::ptranspose(block);
+        for (int j = 0; j < W; ++j) Eigen::internal::pstoreu(Q + K * j + done, block.packet[j]);
+      }
+  }
+  for (int e = done; e < K; ++e) {
+    alignas(64) std::array<T, W> lane;
+    v[e].store(lane.data());
+    for (int j = 0; j < m; ++j) Q[K * j + e] = lane[j];
+  }
+  // A row is flagged where its pose is not finite or its flag is not 0 (the flags as bits:
+  // read back lane by lane from memory they cost a twentieth of a UR stack's solve).
+  const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
+  for (int s = 0; s < M; ++s) {
+    const unsigned exact = mask_bits(less_equal(abs(select(ok, out.ls[s], one)), zero));
+    for (int j = 0; j < m; ++j) is_ls[M * j + s] = !((exact >> j) & 1u);
+  }
 }
 
 /// Solves one pose (R_0T row-major (3, 3), p_0T (3,)) or n poses (R (n, 3, 3), p (n, 3),
@@ -65,35 +129,18 @@ void solve_poses(const Solver& solver, std::ptrdiff_t n, const T* R, const T* p,
   using SIMD = Pack<T>;
   constexpr int W = SIMD::size;
   constexpr int M = Solver::max_solutions, N = Solver::dof;
-  const int rows = branch < 0 ? M : 1;
   for (std::ptrdiff_t i0 = 0; i0 < n; i0 += W) {
     const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
     const PoseIn<T> X = gather_poses(R, p, i0, m);
-    alignas(64) std::array<T, W> ok;
-    finite(X).store(ok.data());
-    alignas(64) std::array<std::array<T, W>, M * N> q;
-    alignas(64) std::array<std::array<T, W>, M> ls;
+    const SIMD ok = finite(X);
     if (branch < 0) {
       SolutionsOut<T, typename SIMD::Packet, M, N> out;
       solver.solve_lanes(X, out);
-      for (int s = 0; s < M; ++s) {
-        for (int k = 0; k < N; ++k) out.q[s][k].store(q[N * s + k].data());
-        out.ls[s].store(ls[s].data());
-      }
+      put_rows(out, ok, m, Q + i0 * M * N, is_ls + i0 * M);
     } else {
       SolutionsOut<T, typename SIMD::Packet, 1, N> out;
       solver.solve_branch_lanes(X, SIMD::all(T(branch)), out);
-      for (int k = 0; k < N; ++k) out.q[0][k].store(q[k].data());
-      out.ls[0].store(ls[0].data());
-    }
-    const T nan = std::numeric_limits<T>::quiet_NaN();
-    for (int j = 0; j < m; ++j) {
-      const bool good = ok[j] != T(0);
-      for (int s = 0; s < rows; ++s) {
-        T* row = Q + (rows * (i0 + j) + s) * N;
-        for (int k = 0; k < N; ++k) row[k] = good ? q[N * s + k][j] : nan;
-        is_ls[rows * (i0 + j) + s] = !good || ls[s][j] != T(0);  // a mask lane: NaN or 0
-      }
+      put_rows(out, ok, m, Q + i0 * N, is_ls + i0);
     }
   }
 }
@@ -113,19 +160,9 @@ void solve_branches(const Solver& solver, std::ptrdiff_t n, const T* R, const T*
     const PoseIn<T> X = gather_poses(R, p, i0, m);
     alignas(64) std::array<T, W> lane;
     for (int j = 0; j < W; ++j) lane[j] = T(branch[i0 + std::min(j, m - 1)]);
-    const SIMD b = SIMD::load(lane.data());
-    alignas(64) std::array<T, W> ok, ls;
-    alignas(64) std::array<std::array<T, W>, N> Q;
-    finite(X).store(ok.data());
     SolutionsOut<T, typename SIMD::Packet, 1, N> out;
-    solver.solve_branch_lanes(X, b, out);
-    for (int k = 0; k < N; ++k) out.q[0][k].store(Q[k].data());
-    out.ls[0].store(ls.data());
-    for (int j = 0; j < m; ++j) {
-      const bool good = ok[j] != T(0);
-      for (int k = 0; k < N; ++k) q[N * (i0 + j) + k] = good ? Q[k][j] : std::numeric_limits<T>::quiet_NaN();
-      is_ls[i0 + j] = !good || ls[j] != T(0);
-    }
+    solver.solve_branch_lanes(X, SIMD::load(lane.data()), out);
+    put_rows(out, finite(X), m, q + i0 * N, is_ls + i0);
   }
 }
 

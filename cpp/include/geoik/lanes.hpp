@@ -154,6 +154,41 @@ EIGEN_STRONG_INLINE Pack<T, T> select(Pack<T, T> mask, Pack<T, T> a, Pack<T, T> 
 }
 template <typename T> EIGEN_STRONG_INLINE bool any(Pack<T, T> mask) { return is_set(mask.v); }
 
+namespace detail {
+template <typename P> unsigned lane_signs(const P& m) {  // any other SIMD: lane by lane
+  using T = typename Eigen::internal::unpacket_traits<P>::type;
+  constexpr int W = Eigen::internal::unpacket_traits<P>::size;
+  alignas(64) T lane[W];
+  Eigen::internal::pstoreu(lane, m);
+  unsigned b = 0;
+  for (int j = 0; j < W; ++j) b |= unsigned(bits(lane[j]) != 0) << j;
+  return b;
+}
+inline unsigned lane_signs(double m) { return unsigned(is_set(m)); }
+inline unsigned lane_signs(float m) { return unsigned(is_set(m)); }
+#ifdef __SSE2__
+inline unsigned lane_signs(const __m128d& m) { return unsigned(_mm_movemask_pd(m)); }
+inline unsigned lane_signs(const __m128& m) { return unsigned(_mm_movemask_ps(m)); }
+#endif
+#ifdef __AVX__
+inline unsigned lane_signs(const __m256d& m) { return unsigned(_mm256_movemask_pd(m)); }
+inline unsigned lane_signs(const __m256& m) { return unsigned(_mm256_movemask_ps(m)); }
+#endif
+#ifdef __AVX512F__
+inline unsigned lane_signs(const __m512d& m) {
+  const __m512i i = _mm512_castpd_si512(m);
+  return unsigned(_mm512_test_epi64_mask(i, i));
+}
+inline unsigned lane_signs(const __m512& m) {
+  const __m512i i = _mm512_castps_si512(m);
+  return unsigned(_mm512_test_epi32_mask(i, i));
+}
+#endif
+}  // namespace detail
+
+/// A mask's lanes as bits: bit j set where lane j is (one movemask or test instruction).
+template <typename T, typename P> unsigned mask_bits(Pack<T, P> mask) { return detail::lane_signs(mask.v); }
+
 /// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
 /// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
 template <typename T, typename P> Pack<T, P> wrap_to_pi(Pack<T, P> x) {
