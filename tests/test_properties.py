@@ -103,12 +103,19 @@ def test_ik_round_trip(q):
 # The bound of the continuity test, from the arm's lengths. Beyond reach q1 turns the wrist
 # centre, at least the shoulder offset r = |h2.(p_23 + p_34 + p_45)| from axis 1, toward the
 # target: dq1 <= step / r, and q4, q5, q6 follow it through the wrist, amplified by at most
-# 1 / |sin q5|. At the elbow fold ||d||^2 = l2^2 + l3^2 + 2 l2 l3 cos q3 moves q3 (and q2, q4
-# with it) by sqrt(2 (l2 + l3) step / (l2 l3)). Twice the sum is the bound.
+# 1 / |sin q5|. At an elbow fold ||d||^2 = l2^2 + l3^2 + 2 l2 l3 cos q3 moves q3 by at most
+# sqrt(2 (l2 + l3) step / (l2 l3)), and q2 and q4 with it, l3 / ||d|| times as much (d turns
+# about the shoulder): next to the folded elbow, ||d|| = |l2 - l3|, 12 times on the UR5e;
+# d's own direction turns by step / ||d||. Twice the sum, per branch, is the bound.
 _K = ROBOT.kin
 _R_SHOULDER = abs(_K.H[:, 1] @ (_K.P[:, 2] + _K.P[:, 3] + _K.P[:, 4]))
 _L2, _L3 = np.linalg.norm(_K.P[:, 2]), np.linalg.norm(_K.P[:, 3])
 _FOLD = np.sqrt(2 * (_L2 + _L3) / (_L2 * _L3))
+
+
+def _elbow_reach(q3):
+    """||d|| = ||p_23 + R(h3, q3) p_34|| for each q3."""
+    return np.linalg.norm(_K.P[:, 2] + rots(_K.H[:, 2], q3) @ _K.P[:, 3], axis=1)
 
 
 @given(joints.filter(lambda q: abs(np.sin(q[4])) > 0.1), st.floats(1.0, 1.5),
@@ -120,6 +127,8 @@ def test_least_squares_is_continuous_beyond_the_boundary(q, scale, step):
     direction = p / np.linalg.norm(p)
     Q0, _ = ROBOT.ik(R, p * scale)
     Q1, _ = ROBOT.ik(R, p * scale + step * direction)
-    moved = np.abs(wrapped(Q1 - Q0)).max()
-    bound = 2 * ((1 + 1 / abs(np.sin(q[4]))) * step / _R_SHOULDER + _FOLD * np.sqrt(step))
-    assert moved < bound, (moved, bound)  # 1 mm: 0.24 rad at most
+    moved = np.abs(wrapped(Q1 - Q0)).max(axis=1)
+    d = _elbow_reach(Q0[:, 2])
+    bound = 2 * ((1 + 1 / abs(np.sin(q[4]))) * step / _R_SHOULDER
+                 + _FOLD * np.sqrt(step) * np.maximum(1, _L3 / d) + step / d)
+    assert np.all(moved < bound), (moved, bound)  # 1 mm: 0.24 rad at most (0.3 m from a fold)
