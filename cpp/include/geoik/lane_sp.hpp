@@ -17,10 +17,13 @@ namespace geoik {
 namespace lanes {
 
 /// The two roots of a subproblem per lane, and the lanes that have only a least-squares
-/// root (both entries carry it then).
+/// root (both entries carry it then). The roots are a centre +- delta (Subproblem 4: the
+/// angle of A; the cone: q_A), root 0 the +: `spread` is delta as a (cos, sin) pair, not
+/// always of unit norm, so a family whose centre is a constant has both angles from one atan2.
 template <typename T, typename P> struct Roots {
   CS<T, P> r[2];
   Pack<T, P> ls;
+  CS<T, P> spread;
 };
 
 /// The three bits of a branch index in [0, 8) per lane, lowest first, as masks: {branch odd,
@@ -45,6 +48,19 @@ EIGEN_STRONG_INLINE CS<T, P> pick_root(const Roots<T, P>& r, const Pack<T, P>* b
     return r.r[b];
 }
 
+/// The angle of root `second` (0 or 1; per lane, a mask) of a subproblem whose roots are a
+/// constant centre +- delta (Roots::spread, delta in [0, pi]): centre + delta or centre -
+/// delta, wrapped. A least-squares lane (twin: Roots::ls) has one root, centre + delta, in
+/// both (delta may be pi there, and centre - pi is the same angle but not the same number).
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> from_centre(T centre, Pack<T, P> delta, Pack<T, P> twin, int second) {
+  return wrap_near(centre + (second ? select(twin, delta, -delta) : delta));
+}
+template <typename T, typename P>
+EIGEN_STRONG_INLINE Pack<T, P> from_centre(T centre, Pack<T, P> delta, Pack<T, P> twin, Pack<T, P> second) {
+  return wrap_near(centre + select(second & lnot(twin), -delta, delta));
+}
+
 /// (sin, cos) = b (a_s, a_c) +- xi (a_c, -a_s), both of norm sqrt((b^2 + xi^2) |A|^2);
 /// (1, 0) where that norm is zero, as atan2(0, 0) = 0.
 template <typename T, typename P>
@@ -58,7 +74,7 @@ EIGEN_STRONG_INLINE Roots<T, P> roots_xi(Pack<T, P> a_s, Pack<T, P> a_c, Pack<T,
     return CS<T, P>{select(ok, c * inv, Pk::all(T(1))), select(ok, s * inv, Pk::all(T(0)))};
   };
   return {{unit(b * a_c - xi * a_s, b * a_s + xi * a_c), unit(b * a_c + xi * a_s, b * a_s - xi * a_c)},
-          ls};
+          ls, {b, xi}};
 }
 
 /// Subproblem 4, a_s sin + a_c cos = b with residual tolerance t, per lane: exact when
@@ -185,8 +201,11 @@ template <typename T> class Cone {
     const Pk inv = T(1) / select(less(zero, n), n, one);
     const Pk c = (sw - su) * inv, s = T(2) * sqrt(su * sw) * inv;
     return {{{c_A_ * c - s_A_ * s, s_A_ * c + c_A_ * s}, {c_A_ * c + s_A_ * s, s_A_ * c - c_A_ * s}},
-            ls};
+            ls, {c, s}};
   }
+
+  /// q_A, the centre of the roots (Roots::spread is delta).
+  T centre() const { return std::atan2(s_A_, c_A_); }
 
  private:
   T c_A_ = 1, s_A_ = 0, hav_min_ = 0, cos_max_ = 0, scale_ = 1, tol_ = 0;

@@ -198,6 +198,16 @@ template <typename T, typename P> Pack<T, P> wrap_to_pi(Pack<T, P> x) {
   return x - two_pi * k;
 }
 
+/// wrap_to_pi for |x| <= 3 pi (a sum or difference of a few angles in [-pi, pi]): one turn
+/// added or taken away by comparisons, where wrap_to_pi divides. The same subtraction, so the
+/// same bits, but at x within an ulp of +-pi, which this puts inside [-pi, pi].
+template <typename T, typename P> Pack<T, P> wrap_near(Pack<T, P> x) {
+  using Pk = Pack<T, P>;
+  const T two_pi = T(2) * pi<T>();
+  const Pk zero = Pk::all(T(0)), turn = Pk::all(two_pi);
+  return (x - select(less(Pk::all(pi<T>()), x), turn, zero)) + select(less(x, Pk::all(-pi<T>())), turn, zero);
+}
+
 /// A 3-vector with one pose per lane.
 template <typename T, typename P = typename Pack<T>::Packet> struct V3 {
   Pack<T, P> x, y, z;

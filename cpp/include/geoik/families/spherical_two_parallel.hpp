@@ -76,6 +76,8 @@ class SphericalTwoParallelSolver
     a3_s_ = p_23_.dot(kxp);
     a3_c_ = -p_23_.dot(h2_.cross(kxp));
     b3_ = p_23_.dot(h2_) * h2_.dot(-p_34_);
+    q3_centre_ = std::atan2(a3_s_, a3_c_);
+    q5_centre_ = wrist_.q5_centre();
     half_l2_ = T(0.5) * (p_23_.squaredNorm() + p_34_.squaredNorm());
     t3_ = fold_ * std::sqrt(p_23_.squaredNorm() * p_34_.squaredNorm());
     far_ = T(1e6) * arm_size(kin);
@@ -89,13 +91,16 @@ class SphericalTwoParallelSolver
   void solve_lanes(const lanes::PoseIn<T, P>& X, lanes::SolutionsOut<T, P, 8, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
     std::array<Pk, slots> y, x, a;
+    std::array<Pk, 6> twin;
     chain<false>(X, static_cast<const Pk*>(nullptr),
                  [&](int i, Pk yi, Pk xi) { y[i] = yi, x[i] = xi; },
-                 [&](int i, Pk ls) { out.ls[i] = ls; });
+                 [&](int i, Pk ls) { out.ls[i] = ls; }, [&](int i, Pk ls) { twin[i] = ls; });
     lanes::atan2_lanes(y, x, a);
     for (int i = 0; i < 8; ++i) {
-      const int b1 = i >> 2, i13 = i >> 1;
-      assemble(a[b1], a[2 + i13], a[6 + i13], a[10 + i], a[18 + i], a[26 + i], out.q[i]);
+      const int b1 = i >> 2, b3 = (i >> 1) & 1, b5 = i & 1, i13 = i >> 1;
+      const Pk q3 = lanes::from_centre(q3_centre_, a[2 + b1], twin[b1], b3);
+      const Pk q5 = lanes::from_centre(q5_centre_, a[8 + i13], twin[2 + i13], b5);
+      assemble(a[b1], q3, a[4 + i13], q5, a[12 + i], a[20 + i], out.q[i]);
     }
   }
 
@@ -106,19 +111,22 @@ class SphericalTwoParallelSolver
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b3 = (branch mod 4) >= 2, b5 = branch odd.
     const std::array<Pk, 3> bits = lanes::branch_bits(branch);
-    // Branch 0's slots: q1 0, q3 2, q2 6, q5 10, q4 18, q6 26.
+    // Branch 0's slots: q1 0, q3's spread 2, q2 4, q5's spread 8, q4 12, q6 20.
     std::array<Pk, 6> y, x, a;
+    std::array<Pk, 2> twin;
     const auto slot = [](int i) {
-      return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 18) + int(i >= 26);
+      return int(i >= 2) + int(i >= 4) + int(i >= 8) + int(i >= 12) + int(i >= 20);
     };
     chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
-                [&](int, Pk ls) { out.ls[0] = ls; });
+                [&](int, Pk ls) { out.ls[0] = ls; }, [&](int i, Pk ls) { twin[i < 2 ? 0 : 1] = ls; });
     lanes::atan2_lanes(y, x, a);
-    assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
+    const Pk q3 = lanes::from_centre(q3_centre_, a[1], twin[0], bits[1]);
+    const Pk q5 = lanes::from_centre(q5_centre_, a[3], twin[1], bits[0]);
+    assemble(a[0], q3, a[2], q5, a[4], a[5], out.q[0]);
   }
 
  private:
-  static constexpr int slots = 34;  // q1 2, q3 4, q2 4, q5 8, q4 8, q6 8
+  static constexpr int slots = 28;  // q1 2, q3's spread 2, q2 4, q5's spread 4, q4 8, q6 8
 
   template <typename P>
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q3, lanes::Pack<T, P> q2,
@@ -130,13 +138,15 @@ class SphericalTwoParallelSolver
   }
 
   /// The subproblems, every branch (per_lane false: each angle goes to put(i, y, x) as
-  /// atan2(y, x), at index q1 [0, 2), q3 [2, 6), q2 [6, 10), q5 [10, 18), q4 [18, 26),
-  /// q6 [26, 34), by branch (b1, b3, b5) within each, and each solution's flag to
-  /// flag(4*b1 + 2*b3 + b5, ls)); or one branch per lane (per_lane: bits = {b5, b3, b1} lane
-  /// masks choose each subproblem's root, at the indices of branch 0).
-  template <bool per_lane, typename P, typename Put, typename Flag>
+  /// atan2(y, x), at index q1 [0, 2), q3's spread [2, 4) (by b1), q2 [4, 8), q5's spread
+  /// [8, 12) (by b1, b3), q4 [12, 20), q6 [20, 28), by branch (b1, b3, b5) within each; each
+  /// solution's flag to flag(4*b1 + 2*b3 + b5, ls), the least-squares lanes of q3 and q5 to
+  /// twin(i, ls), i = b1 and 2 + 2*b1 + b3); or one branch per lane (per_lane: bits = {b5,
+  /// b3, b1} lane masks choose each subproblem's root, at the indices of branch 0). q3 and q5
+  /// are their constant centres +- the spread (lanes::from_centre).
+  template <bool per_lane, typename P, typename Put, typename Flag, typename Twin>
   void chain(const lanes::PoseIn<T, P>& X, const lanes::Pack<T, P>* bits, Put put_xy,
-             Flag flag) const {
+             Flag flag, Twin twin) const {
     using Pk = lanes::Pack<T, P>;
     using V3 = lanes::V3<T, P>;
     using CS = lanes::CS<T, P>;
@@ -169,30 +179,32 @@ class SphericalTwoParallelSolver
       const lanes::Roots<T, P> q3 =
           lanes::sp4(Pk::all(a3_s_), Pk::all(a3_c_),
                      half_l2_ - T(0.5) * lanes::squared_norm(d) - b3_, Pk::all(t3_));
+      put(2 + b1, q3.spread);
+      twin(b1, q3.ls);
 
       for (int b3 = 0; b3 < roots; ++b3) {
         const int i13 = 2 * b1 + b3;
         const CS c3 = pick(q3, 1, b3);
-        put(2 + i13, c3);
         // q2: SP1 rotating p_23 + R_23 p_34 onto d about h2.
         const V3 p_24 = V3::all(p_23_) + lanes::rotate(h2_, c3, p_34_);
         const V3 kxp = lanes::cross(h2_, p_24);
         const CS c2 = lanes::unit_pair(-lanes::dot(lanes::cross(h2_, kxp), d), lanes::dot(kxp, d));
-        put(6 + i13, c2);
+        put(4 + i13, c2);
         // Frame 3 is frame 1 turned by q2 + q3 about h2 (h3 = h2).
         const CS c23_inv{c2.c * c3.c - c2.s * c3.s, -(c2.s * c3.c + c2.c * c3.s)};
         const V3 v = lanes::rotate(h2_, c23_inv, v1), u = lanes::rotate(h2_, c23_inv, u1);
         const lanes::Roots<T, P> q5 = wrist_.q5(v);
+        put(8 + i13, q5.spread);
+        twin(2 + i13, q5.ls);
 
         for (int b5 = 0; b5 < roots; ++b5) {
           const int i = 4 * b1 + 2 * b3 + b5;
           const CS c5 = pick(q5, 0, b5);
-          put(10 + i, c5);
           const CS c4 = wrist_.q4(v, c5);
-          put(18 + i, c4);
+          put(12 + i, c4);
           Pk y6, x6;
           wrist_.q6(u, c4, c5, y6, x6);
-          put_xy(26 + i, y6, x6);
+          put_xy(20 + i, y6, x6);
           // A Subproblem 4 set is all exact or a single least-squares root: ls speaks for it.
           flag(i, q1.ls | q3.ls | q5.ls | X6.far);
         }
@@ -204,7 +216,7 @@ class SphericalTwoParallelSolver
   std::array<T, 6> sign_;
   spherical::Wrist<T> wrist_;
   Vec3<T> h1_, h2_, h6_, p_12_, p_23_, p_34_, g1_s_, g1_c_;
-  T fold_, h12_, b1_, a3_s_, a3_c_, b3_, half_l2_, t3_, far_;
+  T fold_, h12_, b1_, a3_s_, a3_c_, b3_, q3_centre_, q5_centre_, half_l2_, t3_, far_;
 };
 
 /// The family's description, for the registry (families.hpp) and the near-family path.

@@ -80,6 +80,8 @@ template <typename T> class Wrist {
         cone_(h4, h5, h6), eps2_(tol<T>() * tol<T>()) {}
 
   const Vec3<T>& x6() const { return x6_; }
+  /// The centre of q5's two roots (lanes::Roots::spread is their half-difference).
+  T q5_centre() const { return cone_.centre(); }
 
   template <typename P> lanes::Roots<T, P> q5(const lanes::V3<T, P>& v) const {
     return cone_.solve(lanes::dot(h4_, v), lanes::squared_norm(lanes::cross(h4_, v)));

@@ -518,27 +518,12 @@ template <typename T> class SRSSolver {
       const int m = int(std::min<std::ptrdiff_t>(W, n - i0));
       const lanes::PoseIn<T, Pkt> X = lanes::gather_poses(R, p, i0, m);
       const SIMD a = lanes::gather(psi, 1, 0, i0, m);
-      alignas(64) std::array<T, W> ok;
-      (lanes::finite(X) & lanes::less_equal(a - a, SIMD::all(T(0)))).store(ok.data());
+      const SIMD ok = lanes::finite(X) & lanes::less_equal(a - a, SIMD::all(T(0)));
       std::array<lanes::CS<T, Pkt>, 1> cs;
       lanes::sincos_lanes<T, Pkt, 1>({a}, cs);
       lanes::SolutionsOut<T, Pkt, 8, 7> out;
       solve_lanes(X, cs[0], out);
-      alignas(64) std::array<std::array<T, W>, 56> q;
-      alignas(64) std::array<std::array<T, W>, 8> ls;
-      for (int s = 0; s < 8; ++s) {
-        for (int k = 0; k < 7; ++k) out.q[s][k].store(q[7 * s + k].data());
-        out.ls[s].store(ls[s].data());
-      }
-      const T nan = std::numeric_limits<T>::quiet_NaN();
-      for (int j = 0; j < m; ++j) {
-        const bool good = ok[j] != T(0);
-        for (int s = 0; s < 8; ++s) {
-          T* row = Q_out + (8 * (i0 + j) + s) * 7;
-          for (int k = 0; k < 7; ++k) row[k] = good ? q[7 * s + k][j] : nan;
-          is_ls[8 * (i0 + j) + s] = !good || ls[s][j] != T(0);
-        }
-      }
+      lanes::put_rows(out, ok, m, Q_out + i0 * 56, is_ls + i0 * 8);
     }
   }
 

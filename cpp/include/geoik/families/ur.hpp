@@ -56,7 +56,8 @@ namespace geoik {
 /// Far beyond reach (a wrist centre more than 1e6 arm sizes away): the pose is pulled in
 ///   along its direction to that distance, whose answer is the limit's to 1e-6, and flagged.
 /// Arithmetic: every intermediate angle is carried as its (cos, sin) pair (no sin or cos is
-/// called); the 30 returned angles go through the vectorised atan2 (atan2.hpp) at the end.
+/// called); the returned angles go through the vectorised atan2 (atan2.hpp) at the end, 24
+/// of them: the roots of q3 and q5 are a constant centre +- delta, one atan2 for both.
 /// Every pose, alone or in a stack, runs the same lane code (lane_io.hpp). No heap.
 template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8, 6> {
  public:
@@ -85,6 +86,7 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
     // q5: h2^T R(h5, q5) h6 = h2.v, SP4 in its spherical form (lanes::Cone), so q5 keeps
     // its digits next to the wrist singularity.
     q5_ = lanes::Cone<T>(h2_, h5_, h6_);
+    q5_centre_ = q5_.centre();
     x6_ = perpendicular(h6_);
     y6_ = h6_.cross(x6_);
     // q3 by Subproblem 3, ||R_23 p_34 + p_23|| = ||d||: SP4 with h = p_23, p = -p_34, k = h2,
@@ -93,6 +95,7 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
     a3_s_ = p_23_.dot(kxp);
     a3_c_ = -p_23_.dot(h2_.cross(kxp));
     b3_ = p_23_.dot(h2_) * h2_.dot(-p_34_);
+    q3_centre_ = std::atan2(a3_s_, a3_c_);
     half_l2_ = T(0.5) * (p_23_.squaredNorm() + p_34_.squaredNorm());
     t3_ = fold_ * std::sqrt(p_23_.squaredNorm() * p_34_.squaredNorm());
     // ||p_23 + R_23 p_34||^2 at the middle of its range (elbow at 90 degrees on a UR).
@@ -116,13 +119,16 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
   template <typename P>
   void solve_lanes(const lanes::PoseIn<T, P>& X, lanes::SolutionsOut<T, P, 8, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
-    std::array<Pk, 30> y, x, a;
+    std::array<Pk, 24> y, x, a;
+    std::array<Pk, 6> twin;
     chain<false>(X, static_cast<const Pk*>(nullptr), [&](int i, Pk yi, Pk xi) { y[i] = yi, x[i] = xi; },
-                 [&](int i, Pk ls) { out.ls[i] = ls; });
+                 [&](int i, Pk ls) { out.ls[i] = ls; }, [&](int i, Pk ls) { twin[i] = ls; });
     lanes::atan2_lanes(y, x, a);
     for (int i = 0; i < 8; ++i) {
-      const int b1 = i >> 2, i15 = i >> 1;
-      assemble(a[b1], a[2 + i15], a[6 + i15], a[10 + i15], a[14 + i], a[22 + i], out.q[i]);
+      const int b1 = i >> 2, b5 = (i >> 1) & 1, b3 = i & 1, i15 = i >> 1;
+      const Pk q5 = lanes::from_centre(q5_centre_, a[2 + b1], twin[b1], b5);
+      const Pk q3 = lanes::from_centre(q3_centre_, a[12 + i15], twin[2 + i15], b3);
+      assemble(a[b1], q5, a[4 + i15], a[8 + i15], q3, a[16 + i], out.q[i]);
       polish(X, out.q[i], out.ls[i]);
     }
   }
@@ -135,15 +141,18 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b5 = (branch mod 4) >= 2, b3 = branch odd.
     const std::array<Pk, 3> bits = lanes::branch_bits(branch);
-    // The angles of branch 0's slots: q1 0, q5 2, q14 6, q6 10, q3 14, q2 22.
+    // The angles of branch 0's slots: q1 0, q5's spread 2, q14 4, q6 8, q3's spread 12, q2 16.
     std::array<Pk, 6> y, x, a;
+    std::array<Pk, 2> twin;
     const auto slot = [](int i) {
-      return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 14) + int(i >= 22);
+      return int(i >= 2) + int(i >= 4) + int(i >= 8) + int(i >= 12) + int(i >= 16);
     };
     chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
-                [&](int, Pk ls) { out.ls[0] = ls; });
+                [&](int, Pk ls) { out.ls[0] = ls; }, [&](int i, Pk ls) { twin[i < 2 ? 0 : 1] = ls; });
     lanes::atan2_lanes(y, x, a);
-    assemble(a[0], a[1], a[2], a[3], a[4], a[5], out.q[0]);
+    const Pk q5 = lanes::from_centre(q5_centre_, a[1], twin[0], bits[1]);
+    const Pk q3 = lanes::from_centre(q3_centre_, a[4], twin[1], bits[0]);
+    assemble(a[0], q5, a[2], a[3], q3, a[5], out.q[0]);
     polish(X, out.q[0], out.ls[0]);
   }
 
@@ -195,7 +204,7 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q5, lanes::Pack<T, P> q14,
                 lanes::Pack<T, P> q6, lanes::Pack<T, P> q3, lanes::Pack<T, P> q2,
                 lanes::Pack<T, P> (&q)[6]) const {
-    q[0] = q1, q[1] = q2, q[2] = q3, q[3] = lanes::wrap_to_pi(q14 - q2 - q3), q[4] = q5,
+    q[0] = q1, q[1] = q2, q[2] = q3, q[3] = lanes::wrap_near(q14 - q2 - q3), q[4] = q5,
     q[5] = q6;
     for (int j = 0; j < 6; ++j)
       if (sign_[j] < T(0)) q[j] = -q[j];
@@ -208,13 +217,15 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
   }
 
   /// The subproblems, every branch (per_lane false: each angle to return goes to
-  /// put(i, y, x) as atan2(y, x), at index q1 [0, 2), q5 [2, 6), q14 [6, 10), q6 [10, 14),
-  /// q3 [14, 22), q2 [22, 30), by branch (b1, b5, b3) within each, and each solution's flag to
-  /// flag(4*b1 + 2*b5 + b3, ls)); or one branch per lane (per_lane: bits = {b3, b5, b1} lane
-  /// masks choose each subproblem's root, at the indices of branch 0).
-  template <bool per_lane, typename P, typename Put, typename Flag>
+  /// put(i, y, x) as atan2(y, x), at index q1 [0, 2), q5's spread [2, 4) (by b1), q14
+  /// [4, 8), q6 [8, 12), q3's spread [12, 16) (by b1, b5), q2 [16, 24), by branch (b1, b5,
+  /// b3) within each; each solution's flag to flag(4*b1 + 2*b5 + b3, ls), and the
+  /// least-squares lanes of q5 and q3 to twin(i, ls), i = b1 and 2 + 2*b1 + b5); or one
+  /// branch per lane (per_lane: bits = {b3, b5, b1} lane masks choose each subproblem's root,
+  /// at the indices of branch 0). q5 and q3 are their constant centres +- the spread.
+  template <bool per_lane, typename P, typename Put, typename Flag, typename Twin>
   void chain(const lanes::PoseIn<T, P>& X, const lanes::Pack<T, P>* bits, Put put_xy,
-             Flag flag) const {
+             Flag flag, Twin twin) const {
     using Pk = lanes::Pack<T, P>;
     using V3 = lanes::V3<T, P>;
     using CS = lanes::CS<T, P>;
@@ -244,11 +255,12 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
       const Pk h2_v = lanes::dot(h2_, v);
       const Pk h2xv2 = lanes::squared_norm(lanes::cross(h2_, v));  // sin^2 of phi
       const lanes::Roots<T, P> q5 = q5_.solve(h2_v, h2xv2);
+      put(2 + b1, q5.spread);
+      twin(b1, q5.ls);
 
       for (int b5 = 0; b5 < roots; ++b5) {
         const int i15 = 2 * b1 + b5;
         const CS c5 = pick(q5, 1, b5);
-        put(2 + i15, c5);
         const V3 w = lanes::rotate(h5_, c5, h6_);
         // At the wrist singularity (w and v on the axis h2) only q14 + q6 is fixed: q14 = 0
         // is taken if the arm then reaches joint 4 (so q = 0 is found at the zero pose), else
@@ -270,22 +282,23 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
           const CS alt{lanes::select(reach.ls, mid.c, one), lanes::select(reach.ls, mid.s, zero)};
           c14 = {lanes::select(singular, alt.c, c14.c), lanes::select(singular, alt.s, c14.s)};
         }
-        put(6 + i15, c14);
+        put(4 + i15, c14);
         // q6: SP1 turning x6 onto R_56 x6 = R_45^T R_14^T u about h6 (x6 is perpendicular
         // to h6, so the atan2 arguments are its components along h6 x x6 and x6).
         const V3 R_56_x6 = lanes::rotate(h5_, c5.inverse(), lanes::rotate(h2_, c14.inverse(), u));
-        put_xy(10 + i15, lanes::dot(y6_, R_56_x6), lanes::dot(x6_, R_56_x6));
+        put_xy(8 + i15, lanes::dot(y6_, R_56_x6), lanes::dot(x6_, R_56_x6));
         const V3 d = p_16 - lanes::rotate(h2_, c14, p_45_);
         const lanes::Roots<T, P> q3 = solve_q3(d);
+        put(12 + i15, q3.spread);
+        twin(2 + i15, q3.ls);
 
         for (int b3 = 0; b3 < roots; ++b3) {
           const int i = 4 * b1 + 2 * b5 + b3;
           const CS c3 = pick(q3, 0, b3);
-          put(14 + i, c3);
           // q2: SP1 rotating p_23 + R_23 p_34 onto d about h2; atan2 needs no normalising.
           const V3 p_24 = V3::all(p_23_) + lanes::rotate(h2_, c3, p_34_);
           const V3 kxp = lanes::cross(h2_, p_24);
-          put_xy(22 + i, lanes::dot(kxp, d), -lanes::dot(lanes::cross(h2_, kxp), d));
+          put_xy(16 + i, lanes::dot(kxp, d), -lanes::dot(lanes::cross(h2_, kxp), d));
           // A Subproblem 4 set is all exact or a single least-squares root: ls speaks for it.
           flag(i, q1.ls | q5.ls | q3.ls | far);
         }
@@ -297,7 +310,7 @@ template <typename T> class URSolver : public lanes::PoseCalls<URSolver<T>, T, 8
   std::array<T, 6> sign_;
   Vec3<T> h1_, h2_, h5_, h6_, p_23_, p_34_, p_45_, x6_, y6_, g1_s_, g1_c_, h2xp45_;
   lanes::Cone<T> q5_;
-  T eps_, fold_, b1_, h12_, a3_s_, a3_c_, b3_,
+  T eps_, fold_, b1_, h12_, a3_s_, a3_c_, b3_, q3_centre_, q5_centre_,
       half_l2_, t3_, r_mid2_, far_, polish_tol_p_, inv_size_;
 };
 
