@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -112,10 +114,23 @@ void put_rows(const SolutionsOut<T, P, M, N>& out, Pack<T, P> ok, int m, T* Q, b
   // A row is flagged where its pose is not finite or its flag is not 0 (the flags as bits:
   // read back lane by lane from memory they cost a twentieth of a UR stack's solve).
   const Pk zero = Pk::all(T(0)), one = Pk::all(T(1));
-  for (int s = 0; s < M; ++s) {
-    const unsigned exact = mask_bits(less_equal(abs(select(ok, out.ls[s], one)), zero));
-    for (int j = 0; j < m; ++j) is_ls[M * j + s] = !((exact >> j) & 1u);
+  unsigned exact[M];
+  for (int s = 0; s < M; ++s) exact[s] = mask_bits(less_equal(abs(select(ok, out.ls[s], one)), zero));
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  if constexpr (W <= 8 && M <= 8) {
+    // Byte s of `flagged` holds solution s's flags, bit j lane j's: lane j's M bools are
+    // bit j of its first M bytes, written at once.
+    std::uint64_t flagged = 0;
+    for (int s = 0; s < M; ++s) flagged |= std::uint64_t(~exact[s] & 0xffu) << (8 * s);
+    for (int j = 0; j < m; ++j) {
+      const std::uint64_t bools = (flagged >> j) & 0x0101010101010101ull;
+      std::memcpy(is_ls + M * j, &bools, M);
+    }
+    return;
   }
+#endif
+  for (int s = 0; s < M; ++s)
+    for (int j = 0; j < m; ++j) is_ls[M * j + s] = !((exact[s] >> j) & 1u);
 }
 
 /// Solves one pose (R_0T row-major (3, 3), p_0T (3,)) or n poses (R (n, 3, 3), p (n, 3),

@@ -112,7 +112,6 @@ template <typename T, typename P> Pack<T, P> operator|(Pack<T, P> a, Pack<T, P> 
 template <typename T, typename P> Pack<T, P> select(Pack<T, P> mask, Pack<T, P> a, Pack<T, P> b) {
   return {Eigen::internal::pselect(mask.v, a.v, b.v)};
 }
-template <typename T, typename P> bool any(Pack<T, P> mask) { return Eigen::internal::predux_any(mask.v); }
 
 namespace detail {
 template <typename T> using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
@@ -188,6 +187,9 @@ inline unsigned lane_signs(const __m512& m) {
 
 /// A mask's lanes as bits: bit j set where lane j is (one movemask or test instruction).
 template <typename T, typename P> unsigned mask_bits(Pack<T, P> mask) { return detail::lane_signs(mask.v); }
+/// Whether any lane of a mask is set (Eigen's predux_any sums double lanes with horizontal
+/// adds: a fifth of the UR stack's time outside its chain, 8 calls a pass).
+template <typename T, typename P> bool any(Pack<T, P> mask) { return mask_bits(mask) != 0; }
 
 /// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
 /// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
