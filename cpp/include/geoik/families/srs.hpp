@@ -137,6 +137,9 @@ template <typename T> class SRSSolver {
     a4_s_ = p_34_.dot(kxp);
     a4_c_ = -p_34_.dot(h4_.cross(kxp));
     b4_ = p_34_.dot(h4_) * h4_.dot(p_45_);
+    q4_centre_ = std::atan2(a4_s_, a4_c_);
+    q2_centre_ = shoulder_.q5_centre();
+    q6_centre_ = wrist_.q5_centre();
     half_l2_ = T(0.5) * (p_34_.squaredNorm() + p_45_.squaredNorm());
     t4_ = std::max(tol<T>(), T(1e-12)) * std::sqrt(p_34_.squaredNorm() * p_45_.squaredNorm());
     tiny_ = tol<T>() * arm_size(kin);
@@ -153,13 +156,17 @@ template <typename T> class SRSSolver {
                    lanes::SolutionsOut<T, P, 8, 7>& out) const {
     using Pk = lanes::Pack<T, P>;
     std::array<Pk, slots> y, x, a;
+    std::array<Pk, 5> twin;
     chain<false>(X, psi, static_cast<const Pk*>(nullptr),
                  [&](int i, Pk yi, Pk xi) { y[i] = yi, x[i] = xi; },
-                 [&](int i, Pk ls) { out.ls[i] = ls; });
+                 [&](int i, Pk ls) { out.ls[i] = ls; }, [&](int i, Pk ls) { twin[i] = ls; });
     lanes::atan2_lanes(y, x, a);
     for (int i = 0; i < 8; ++i) {
-      const int i42 = i >> 1, b4 = i >> 2;
-      assemble(a[6 + i42], a[2 + i42], a[10 + i42], a[b4], a[22 + i], a[14 + i], a[30 + i], out.q[i]);
+      const int b4 = i >> 2, b2 = (i >> 1) & 1, b6 = i & 1, i42 = i >> 1;
+      const Pk q4 = lanes::from_centre(q4_centre_, a[0], twin[0], b4);
+      const Pk q2 = lanes::from_centre(q2_centre_, a[1 + b4], twin[1 + b4], b2);
+      const Pk q6 = lanes::from_centre(q6_centre_, a[11 + b4], twin[3 + b4], b6);
+      assemble(a[3 + i42], q2, a[7 + i42], q4, a[13 + i], q6, a[21 + i], out.q[i]);
     }
   }
 
@@ -170,14 +177,18 @@ template <typename T> class SRSSolver {
     using Pk = lanes::Pack<T, P>;
     const std::array<Pk, 3> bits = lanes::branch_bits(branch);  // {b6, b2, b4}
     std::array<Pk, 7> y, x, a;
-    // Branch 0's slots: q4 0, q2 2, q1 6, q3 10, q6 14, q5 22, q7 30.
+    std::array<Pk, 3> twin;
+    // Branch 0's slots: q4's spread 0, q2's 1, q1 3, q3 7, q6's spread 11, q5 13, q7 21.
     const auto slot = [](int i) {
-      return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 14) + int(i >= 22) + int(i >= 30);
+      return int(i >= 1) + int(i >= 3) + int(i >= 7) + int(i >= 11) + int(i >= 13) + int(i >= 21);
     };
     chain<true>(X, psi, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
-                [&](int, Pk ls) { out.ls[0] = ls; });
+                [&](int, Pk ls) { out.ls[0] = ls; }, [&](int i, Pk ls) { twin[i == 0 ? 0 : i < 3 ? 1 : 2] = ls; });
     lanes::atan2_lanes(y, x, a);
-    assemble(a[2], a[1], a[3], a[0], a[5], a[4], a[6], out.q[0]);
+    const Pk q4 = lanes::from_centre(q4_centre_, a[0], twin[0], bits[2]);
+    const Pk q2 = lanes::from_centre(q2_centre_, a[1], twin[1], bits[1]);
+    const Pk q6 = lanes::from_centre(q6_centre_, a[4], twin[2], bits[0]);
+    assemble(a[2], q2, a[3], q4, a[5], q6, a[6], out.q[0]);
   }
 
   /// Two solutions per lane, both wrist roots of lane l's pair pair[l] in [0, 4) (branches
@@ -187,15 +198,21 @@ template <typename T> class SRSSolver {
                         lanes::Pack<T, P> pair, lanes::SolutionsOut<T, P, 2, 7>& out) const {
     using Pk = lanes::Pack<T, P>;
     const std::array<Pk, 3> bits = lanes::branch_bits(T(2) * pair);  // {0, b2, b4}
-    std::array<Pk, 10> y, x, a;
-    // Slots: q4 0, q2 1, q1 2, q3 3, q6 4-5, q5 6-7, q7 8-9 (by wrist root).
+    std::array<Pk, 9> y, x, a;
+    std::array<Pk, 3> twin;
+    // Slots: q4's spread 0, q2's 1, q1 2, q3 3, q6's spread 4, q5 5-6, q7 7-8 (by wrist root).
     const auto slot = [](int i) {
-      return i < 2 ? 0 : i < 6 ? 1 : i < 10 ? 2 : i < 14 ? 3 : i < 22 ? 4 + (i - 14) : i < 30 ? 6 + (i - 22) : 8 + (i - 30);
+      return i < 1 ? 0 : i < 3 ? 1 : i < 7 ? 2 : i < 11 ? 3 : i < 13 ? 4 : i < 21 ? 5 + (i - 13) : 7 + (i - 21);
     };
     chain<true, true>(X, psi, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
-                      [&](int i, Pk ls) { out.ls[i] = ls; });
+                      [&](int i, Pk ls) { out.ls[i] = ls; },
+                      [&](int i, Pk ls) { twin[i == 0 ? 0 : i < 3 ? 1 : 2] = ls; });
     lanes::atan2_lanes(y, x, a);
-    for (int b6 = 0; b6 < 2; ++b6) assemble(a[2], a[1], a[3], a[0], a[6 + b6], a[4 + b6], a[8 + b6], out.q[b6]);
+    const Pk q4 = lanes::from_centre(q4_centre_, a[0], twin[0], bits[2]);
+    const Pk q2 = lanes::from_centre(q2_centre_, a[1], twin[1], bits[1]);
+    for (int b6 = 0; b6 < 2; ++b6)
+      assemble(a[2], q2, a[3], q4, a[5 + b6], lanes::from_centre(q6_centre_, a[4], twin[2], b6), a[7 + b6],
+               out.q[b6]);
   }
 
   /// The SEW angle of q (its inverse: ik(fk(q), sew_angle(q)) holds q among its solutions).
@@ -528,7 +545,7 @@ template <typename T> class SRSSolver {
   }
 
  private:
-  static constexpr int slots = 38;  // q4 2, q2 4, q1 4, q3 4, q6 8, q5 8, q7 8
+  static constexpr int slots = 29;  // spreads of q4 1, q2 2, q6 2; q1 4, q3 4, q5 8, q7 8
 
   template <typename P>
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q2, lanes::Pack<T, P> q3,
@@ -540,12 +557,14 @@ template <typename T> class SRSSolver {
   }
 
   /// The subproblems, every branch (per_lane false: each angle to put(i, y, x) as atan2(y,
-  /// x) at q4 [0, 2), q2 [2, 6), q1 [6, 10), q3 [10, 14), q6 [14, 22), q5 [22, 30), q7 [30,
-  /// 38), by branch (b4, b2, b6) within each, and each solution's flag to flag(4*b4 + 2*b2 +
-  /// b6, ls)); or one branch per lane (per_lane: bits = {b6, b2, b4} lane masks).
-  template <bool per_lane, bool wrist_both = false, typename P, typename Put, typename Flag>
+  /// x) at q4's spread 0, q2's [1, 3) (by b4), q1 [3, 7), q3 [7, 11), q6's spread [11, 13)
+  /// (by b4), q5 [13, 21), q7 [21, 29), by branch (b4, b2, b6) within each; each solution's
+  /// flag to flag(4*b4 + 2*b2 + b6, ls), the least-squares lanes of q4, q2 and q6 to
+  /// twin(i, ls), i = 0, 1 + b4 and 3 + b4); or one branch per lane (per_lane: bits = {b6,
+  /// b2, b4} lane masks). q4, q2 and q6 are their constant centres +- the spread.
+  template <bool per_lane, bool wrist_both = false, typename P, typename Put, typename Flag, typename Twin>
   void chain(const lanes::PoseIn<T, P>& X, const lanes::CS<T, P>& psi, const lanes::Pack<T, P>* bits,
-             Put put_xy, Flag flag) const {
+             Put put_xy, Flag flag, Twin twin) const {
     using Pk = lanes::Pack<T, P>;
     using V3 = lanes::V3<T, P>;
     using CS = lanes::CS<T, P>;
@@ -581,9 +600,10 @@ template <typename T> class SRSSolver {
 
     const lanes::Roots<T, P> q4 = lanes::sp4(Pk::all(a4_s_), Pk::all(a4_c_), T(0.5) * d2 - half_l2_ - b4_,
                                              Pk::all(t4_));
+    put(0, q4.spread);
+    twin(0, q4.ls);
     for (int b4 = 0; b4 < roots; ++b4) {
       const CS c4 = lanes::pick_root<per_lane>(q4, bits, 2, b4);
-      put(b4, c4);
       // Frame 3: u from S to W (the root's, so a least-squares elbow aims at W), its unit
       // direction, and w = h4 x u_hat, which completes the frame (u_hat, w, h4).
       const V3 u = V3::all(p_34_) + lanes::rotate(h4_, c4, p_45_);
@@ -608,31 +628,33 @@ template <typename T> class SRSSolver {
       };
       const V3 v3 = R03(V3::all(h3_)), u3 = R03(V3::all(x3_));
       const lanes::Roots<T, P> q2 = shoulder_.q5(v3);
+      put(1 + b4, q2.spread);
+      twin(1 + b4, q2.ls);
       // The pose's h7 and x7 seen from frame 4.
       const CS c4_inv = c4.inverse();
       const V3 v7 = lanes::rotate(h4_, c4_inv, R03_t(R_07_h7));
       const V3 u7 = lanes::rotate(h4_, c4_inv, R03_t(R_07_x7));
       const lanes::Roots<T, P> q6 = wrist_.q5(v7);
+      put(11 + b4, q6.spread);
+      twin(3 + b4, q6.ls);
 
       for (int b2 = 0; b2 < roots; ++b2) {
         const int i42 = 2 * b4 + b2;
         const CS c2 = lanes::pick_root<per_lane>(q2, bits, 1, b2);
-        put(2 + i42, c2);
         const CS c1 = shoulder_.q4(v3, c2);
-        put(6 + i42, c1);
+        put(3 + i42, c1);
         Pk y3, x3;
         shoulder_.q6(u3, c1, c2, y3, x3);
-        put_xy(10 + i42, y3, x3);
+        put_xy(7 + i42, y3, x3);
 
         for (int b6 = 0; b6 < wrist_roots; ++b6) {
           const int i = 4 * b4 + 2 * b2 + b6;
           const CS c6 = lanes::pick_root<per_lane && !wrist_both>(q6, bits, 0, b6);
-          put(14 + i, c6);
           const CS c5 = wrist_.q4(v7, c6);
-          put(22 + i, c5);
+          put(13 + i, c5);
           Pk y7, x7;
           wrist_.q6(u7, c5, c6, y7, x7);
-          put_xy(30 + i, y7, x7);
+          put_xy(21 + i, y7, x7);
           flag(i, q4.ls | q2.ls | q6.ls);
         }
       }
@@ -644,7 +666,7 @@ template <typename T> class SRSSolver {
   Sew<T> sew_;
   spherical::Wrist<T> shoulder_, wrist_;
   Vec3<T> h3_, h4_, h7_, x3_, x7_, S_, p_34_, p_45_, p_7T_;
-  T a4_s_, a4_c_, b4_, half_l2_, t4_, tiny_, straight_;
+  T a4_s_, a4_c_, b4_, q4_centre_, q2_centre_, q6_centre_, half_l2_, t4_, tiny_, straight_;
 };
 
 /// The family's description: its conditions, form and solver, as a 6R family has them.
