@@ -73,6 +73,8 @@ class SphericalTwoIntersectingSolver
     a3_s_ = p_23_.dot(kxp);
     a3_c_ = -p_23_.dot(h3_.cross(kxp));
     b3_ = p_23_.dot(h3_) * h3_.dot(p_34_);
+    q3_centre_ = std::atan2(a3_s_, a3_c_);
+    q5_centre_ = wrist_.q5_centre();
     half_l2_ = T(0.5) * (p_23_.squaredNorm() + p_34_.squaredNorm());
     t3_ = fold_ * std::sqrt(p_23_.squaredNorm() * p_34_.squaredNorm());
     far_ = T(1e6) * arm_size(kin);
@@ -86,13 +88,16 @@ class SphericalTwoIntersectingSolver
   void solve_lanes(const lanes::PoseIn<T, P>& X, lanes::SolutionsOut<T, P, 8, 6>& out) const {
     using Pk = lanes::Pack<T, P>;
     std::array<Pk, slots> y, x, a;
+    std::array<Pk, 5> twin;
     chain<false>(X, static_cast<const Pk*>(nullptr),
                  [&](int i, Pk yi, Pk xi) { y[i] = yi, x[i] = xi; },
-                 [&](int i, Pk ls) { out.ls[i] = ls; });
+                 [&](int i, Pk ls) { out.ls[i] = ls; }, [&](int i, Pk ls) { twin[i] = ls; });
     lanes::atan2_lanes(y, x, a);
     for (int i = 0; i < 8; ++i) {
-      const int b3 = (i >> 1) & 1, i13 = i >> 1;
-      assemble(a[2 + i13], a[6 + i13], a[b3], a[10 + i], a[18 + i], a[26 + i], out.q[i]);
+      const int b3 = (i >> 1) & 1, b5 = i & 1, i13 = i >> 1;
+      const Pk q3 = lanes::from_centre(q3_centre_, a[0], twin[0], b3);
+      const Pk q5 = lanes::from_centre(q5_centre_, a[9 + i13], twin[1 + i13], b5);
+      assemble(a[1 + i13], a[5 + i13], q3, q5, a[13 + i], a[21 + i], out.q[i]);
     }
   }
 
@@ -103,19 +108,22 @@ class SphericalTwoIntersectingSolver
     using Pk = lanes::Pack<T, P>;
     // Bits of the branch: b1 = branch >= 4, b3 = (branch mod 4) >= 2, b5 = branch odd.
     const std::array<Pk, 3> bits = lanes::branch_bits(branch);
-    // Branch 0's slots: q3 0, q1 2, q2 6, q5 10, q4 18, q6 26.
+    // Branch 0's slots: q3's spread 0, q1 1, q2 5, q5's spread 9, q4 13, q6 21.
     std::array<Pk, 6> y, x, a;
+    std::array<Pk, 2> twin;
     const auto slot = [](int i) {
-      return int(i >= 2) + int(i >= 6) + int(i >= 10) + int(i >= 18) + int(i >= 26);
+      return int(i >= 1) + int(i >= 5) + int(i >= 9) + int(i >= 13) + int(i >= 21);
     };
     chain<true>(X, bits.data(), [&](int i, Pk yi, Pk xi) { y[slot(i)] = yi, x[slot(i)] = xi; },
-                [&](int, Pk ls) { out.ls[0] = ls; });
+                [&](int, Pk ls) { out.ls[0] = ls; }, [&](int i, Pk ls) { twin[i == 0 ? 0 : 1] = ls; });
     lanes::atan2_lanes(y, x, a);
-    assemble(a[1], a[2], a[0], a[3], a[4], a[5], out.q[0]);
+    const Pk q3 = lanes::from_centre(q3_centre_, a[0], twin[0], bits[1]);
+    const Pk q5 = lanes::from_centre(q5_centre_, a[3], twin[1], bits[0]);
+    assemble(a[1], a[2], q3, q5, a[4], a[5], out.q[0]);
   }
 
  private:
-  static constexpr int slots = 34;  // q3 2, q1 4, q2 4, q5 8, q4 8, q6 8
+  static constexpr int slots = 29;  // q3's spread 1, q1 4, q2 4, q5's spread 4, q4 8, q6 8
 
   template <typename P>
   void assemble(lanes::Pack<T, P> q1, lanes::Pack<T, P> q2, lanes::Pack<T, P> q3,
@@ -127,13 +135,15 @@ class SphericalTwoIntersectingSolver
   }
 
   /// The subproblems, every branch (per_lane false: each angle goes to put(i, y, x) as
-  /// atan2(y, x), at index q3 [0, 2), q1 [2, 6), q2 [6, 10), q5 [10, 18), q4 [18, 26),
-  /// q6 [26, 34), by branch (b1, b3, b5) within each, and each solution's flag to
-  /// flag(4*b1 + 2*b3 + b5, ls)); or one branch per lane (per_lane: bits = {b5, b3, b1} lane
-  /// masks choose each subproblem's root, at the indices of branch 0).
-  template <bool per_lane, typename P, typename Put, typename Flag>
+  /// atan2(y, x), at index q3's spread 0, q1 [1, 5), q2 [5, 9), q5's spread [9, 13) (by b1,
+  /// b3), q4 [13, 21), q6 [21, 29), by branch (b1, b3, b5) within each; each solution's flag
+  /// to flag(4*b1 + 2*b3 + b5, ls), the least-squares lanes of q3 and q5 to twin(i, ls),
+  /// i = 0 and 1 + 2*b1 + b3); or one branch per lane (per_lane: bits = {b5, b3, b1} lane
+  /// masks choose each subproblem's root, at the indices of branch 0). q3 and q5 are their
+  /// constant centres +- the spread (lanes::from_centre).
+  template <bool per_lane, typename P, typename Put, typename Flag, typename Twin>
   void chain(const lanes::PoseIn<T, P>& X, const lanes::Pack<T, P>* bits, Put put_xy,
-             Flag flag) const {
+             Flag flag, Twin twin) const {
     using Pk = lanes::Pack<T, P>;
     using V3 = lanes::V3<T, P>;
     using CS = lanes::CS<T, P>;
@@ -159,9 +169,10 @@ class SphericalTwoIntersectingSolver
 
     const lanes::Roots<T, P> q3 = lanes::sp4(Pk::all(a3_s_), Pk::all(a3_c_),
                                              T(0.5) * r2 - half_l2_ - b3_, Pk::all(t3_));
+    put(0, q3.spread);
+    twin(0, q3.ls);
     for (int b3 = 0; b3 < roots; ++b3) {
       const CS c3 = pick(q3, 1, b3);
-      put(b3, c3);
       const V3 x = V3::all(p_23_) + lanes::rotate(h3_, c3, p_34_);
       // R(h1, -q1) p_06 = R(h2, q2) x: theta1 = -q1, theta2 = q2.
       const lanes::Roots2<T, P> s2 = lanes::sp2(h1_, p_06, h2_, x, fold_);
@@ -172,23 +183,24 @@ class SphericalTwoIntersectingSolver
         const int i13 = 2 * b1 + b3;
         const CS c1_inv = pick_cs(t1[0], t1[1], 2, b1);  // R(h1, -q1)
         const CS c2 = pick_cs(s2.t2[0], s2.t2[1], 2, b1);
-        put(2 + i13, c1_inv.inverse());
-        put(6 + i13, c2);
+        put(1 + i13, c1_inv.inverse());
+        put(5 + i13, c2);
         // The pose's h6 and x6 seen from frame 3.
         const CS c2_inv = c2.inverse(), c3_inv = c3.inverse();
         const V3 v = lanes::rotate(h3_, c3_inv, lanes::rotate(h2_, c2_inv, lanes::rotate(h1_, c1_inv, R_06_h6)));
         const V3 u = lanes::rotate(h3_, c3_inv, lanes::rotate(h2_, c2_inv, lanes::rotate(h1_, c1_inv, R_06_x6)));
         const lanes::Roots<T, P> q5 = wrist_.q5(v);
+        put(9 + i13, q5.spread);
+        twin(1 + i13, q5.ls);
 
         for (int b5 = 0; b5 < roots; ++b5) {
           const int i = 4 * b1 + 2 * b3 + b5;
           const CS c5 = pick(q5, 0, b5);
-          put(10 + i, c5);
           const CS c4 = wrist_.q4(v, c5);
-          put(18 + i, c4);
+          put(13 + i, c4);
           Pk y6, x6;
           wrist_.q6(u, c4, c5, y6, x6);
-          put_xy(26 + i, y6, x6);
+          put_xy(21 + i, y6, x6);
           flag(i, q3.ls | s2.ls | q5.ls | X6.far);
         }
       }
@@ -199,7 +211,7 @@ class SphericalTwoIntersectingSolver
   std::array<T, 6> sign_;
   spherical::Wrist<T> wrist_;
   Vec3<T> h1_, h2_, h3_, h6_, p_23_, p_34_;
-  T fold_, a3_s_, a3_c_, b3_, half_l2_, t3_, far_;
+  T fold_, a3_s_, a3_c_, b3_, q3_centre_, q5_centre_, half_l2_, t3_, far_;
 };
 
 /// The family's description, for the registry (families.hpp) and the near-family path.
