@@ -154,7 +154,7 @@ EIGEN_STRONG_INLINE Pack<T, T> select(Pack<T, T> mask, Pack<T, T> a, Pack<T, T> 
 template <typename T> EIGEN_STRONG_INLINE bool any(Pack<T, T> mask) { return is_set(mask.v); }
 
 namespace detail {
-template <typename P> unsigned lane_signs(const P& m) {  // any other SIMD: lane by lane
+template <typename P> unsigned set_lanes(const P& m) {  // any other SIMD: lane by lane
   using T = typename Eigen::internal::unpacket_traits<P>::type;
   constexpr int W = Eigen::internal::unpacket_traits<P>::size;
   alignas(64) T lane[W];
@@ -163,22 +163,22 @@ template <typename P> unsigned lane_signs(const P& m) {  // any other SIMD: lane
   for (int j = 0; j < W; ++j) b |= unsigned(bits(lane[j]) != 0) << j;
   return b;
 }
-inline unsigned lane_signs(double m) { return unsigned(is_set(m)); }
-inline unsigned lane_signs(float m) { return unsigned(is_set(m)); }
+inline unsigned set_lanes(double m) { return unsigned(is_set(m)); }
+inline unsigned set_lanes(float m) { return unsigned(is_set(m)); }
 #ifdef __SSE2__
-inline unsigned lane_signs(const __m128d& m) { return unsigned(_mm_movemask_pd(m)); }
-inline unsigned lane_signs(const __m128& m) { return unsigned(_mm_movemask_ps(m)); }
+inline unsigned set_lanes(const __m128d& m) { return unsigned(_mm_movemask_pd(m)); }
+inline unsigned set_lanes(const __m128& m) { return unsigned(_mm_movemask_ps(m)); }
 #endif
 #ifdef __AVX__
-inline unsigned lane_signs(const __m256d& m) { return unsigned(_mm256_movemask_pd(m)); }
-inline unsigned lane_signs(const __m256& m) { return unsigned(_mm256_movemask_ps(m)); }
+inline unsigned set_lanes(const __m256d& m) { return unsigned(_mm256_movemask_pd(m)); }
+inline unsigned set_lanes(const __m256& m) { return unsigned(_mm256_movemask_ps(m)); }
 #endif
 #ifdef __AVX512F__
-inline unsigned lane_signs(const __m512d& m) {
+inline unsigned set_lanes(const __m512d& m) {
   const __m512i i = _mm512_castpd_si512(m);
   return unsigned(_mm512_test_epi64_mask(i, i));
 }
-inline unsigned lane_signs(const __m512& m) {
+inline unsigned set_lanes(const __m512& m) {
   const __m512i i = _mm512_castps_si512(m);
   return unsigned(_mm512_test_epi32_mask(i, i));
 }
@@ -186,7 +186,7 @@ inline unsigned lane_signs(const __m512& m) {
 }  // namespace detail
 
 /// A mask's lanes as bits: bit j set where lane j is (one movemask or test instruction).
-template <typename T, typename P> unsigned mask_bits(Pack<T, P> mask) { return detail::lane_signs(mask.v); }
+template <typename T, typename P> unsigned mask_bits(Pack<T, P> mask) { return detail::set_lanes(mask.v); }
 /// Whether any lane of a mask is set (Eigen's predux_any sums double lanes with horizontal
 /// adds: a fifth of the UR stack's time outside its chain, 8 calls a pass).
 template <typename T, typename P> bool any(Pack<T, P> mask) { return mask_bits(mask) != 0; }
