@@ -131,4 +131,4 @@ def test_least_squares_is_continuous_beyond_the_boundary(q, scale, step):
     d = _elbow_reach(Q0[:, 2])
     bound = 2 * ((1 + 1 / abs(np.sin(q[4]))) * step / _R_SHOULDER
                  + _FOLD * np.sqrt(step) * np.maximum(1, _L3 / d) + step / d)
-    assert np.all(moved < bound), (moved, bound)  # 1 mm: 0.24 rad at most (0.3 m from a fold)
+    assert np.all(moved < bound), (moved, bound)  # 1 mm: 0.24 rad, away from the folded elbow
