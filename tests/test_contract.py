@@ -5,7 +5,8 @@ added to the registry is picked up here once an arm of it exists.
 
 - FK -> IK -> FK: the generating q among the solutions not flagged; every such solution
   reproduces its pose to 1e-12 (position relative to the arm's size).
-- Least-squares rows: a pose far beyond reach gets every row flagged, finite.
+- Least-squares rows: a pose far beyond reach gets every row flagged, finite, and the elbow's
+  one least-squares root the same number in both of its rows.
 - One pose alone, as a 4x4, inside stacks of any length at any position, and with any thread
   count: the same bits (on a near arm every pose takes one path, solve, so there this checks
   the plumbing; the lanes themselves are checked in tests/cpp).
@@ -138,6 +139,13 @@ def test_least_squares_rows_beyond_reach(label, robot):
     miss = np.where(np.isnan(sol.q[..., 0]), np.inf,
                     np.linalg.norm(p_ik - far[:, None], axis=-1)).min(-1)
     assert (miss <= best_any + 2 * lever + 0.05 * robot.size).all(), (miss - best_any).max()
+    # The elbow cannot reach: its one least-squares root is one number in both of its rows
+    # (the two rows differing only in the elbow's bit have the same bits), on an exact arm;
+    # a near arm refines each row on its own.
+    if robot.exact and "elbow" in robot.family.bit_names:
+        bit = 1 << robot.family.bit_names.index("elbow")
+        low = [b for b in range(robot.family.max_solutions) if not b & bit]
+        assert np.array_equal(sol.q[:, low], sol.q[:, [b | bit for b in low]])
 
 
 @pytest.mark.parametrize("label, robot", ARMS, ids=IDS)

@@ -257,6 +257,61 @@ void test_lanes_match_scalar() {
   CHECK(compared > 1500, "only %d solutions compared", compared);
 }
 
+// Roots as a constant centre +- the spread (lanes::from_centre, how the families take q3, q5
+// and the SRS's q2, q4, q6 from one atan2): each angle within 4 ulp of pi of the atan2 of
+// its (cos, sin) root, the per-lane choice the same bits as the fixed one, and a
+// least-squares lane's two roots one number, on both sides of reach (b > |A|: delta 0;
+// b < -|A|: delta pi, where centre - pi would be the same angle as centre + pi but not the
+// same number). Subproblem 4 with constant A, and the cone.
+void test_roots_from_centre() {
+  using Pk = lanes::Pack<double>;
+  constexpr int W = Pk::size;
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0;
+  int twins_differ = 0, masks_differ = 0, ls_lanes = 0;
+  const Pk set = lanes::less_equal(Pk::all(0.0), Pk::all(0.0)), clear = lanes::less(Pk::all(1.0), Pk::all(0.0));
+  const auto check_roots = [&](double centre, const lanes::Roots<double, Pk::Packet>& r) {
+    std::array<Pk, 3> y{r.spread.s, r.r[0].s, r.r[1].s}, x{r.spread.c, r.r[0].c, r.r[1].c}, a;
+    lanes::atan2_lanes(y, x, a);  // delta, and each root's own angle
+    alignas(64) double lane[2][W], masked[2][W], want[2][W], ls[W];
+    for (int k = 0; k < 2; ++k) {
+      lanes::from_centre(centre, a[0], r.ls, k).store(lane[k]);
+      lanes::from_centre(centre, a[0], r.ls, k ? set : clear).store(masked[k]);
+      a[1 + k].store(want[k]);
+    }
+    r.ls.store(ls);
+    for (int l = 0; l < W; ++l) {
+      const bool is_ls = std::isnan(ls[l]);  // a mask lane: every bit set, or 0
+      ls_lanes += is_ls;
+      if (is_ls) twins_differ += lane[0][l] != lane[1][l];
+      for (int k = 0; k < 2; ++k) {
+        masks_differ += masked[k][l] != lane[k][l];
+        worst = std::max(worst, std::abs(wrap_to_pi(lane[k][l] - want[k][l])));
+      }
+    }
+  };
+  for (int c = 0; c < 2000; ++c) {
+    const double a_s = U(rng), a_c = U(rng), norm_A = std::hypot(a_s, a_c);
+    alignas(64) double b[W];
+    for (int l = 0; l < W; ++l) b[l] = norm_A * (l % 4 == 0 ? 1.5 * U(rng) : l % 4 == 1 ? -1.2 : U(rng));
+    check_roots(std::atan2(a_s, a_c), lanes::sp4(Pk::all(a_s), Pk::all(a_c), Pk::load(b), Pk::all(1e-14)));
+    const Vec3d k = Vec3d(U(rng), U(rng), U(rng)).normalized(), h = Vec3d(U(rng), U(rng), U(rng)).normalized();
+    const Vec3d u = Vec3d(U(rng), U(rng), U(rng)).normalized();
+    const lanes::Cone<double> cone(k, h, u);
+    alignas(64) double cos_phi[W], sin2_phi[W];
+    for (int l = 0; l < W; ++l) {
+      cos_phi[l] = l % 4 == 1 ? -1.0 : l % 4 == 2 ? 1.0 : U(rng);  // the ends: least-squares or tangent
+      sin2_phi[l] = 1 - cos_phi[l] * cos_phi[l];
+    }
+    check_roots(cone.centre(), cone.solve(Pk::load(cos_phi), Pk::load(sin2_phi)));
+  }
+  CHECK(worst <= 4 * 4.5e-16, "from_centre: an angle %g rad from its root's atan2", worst);
+  CHECK(masks_differ == 0, "from_centre: %d per-lane choices differ from the fixed ones", masks_differ);
+  CHECK(twins_differ == 0 && ls_lanes > 1000, "from_centre: %d of %d least-squares twins differ",
+        twins_differ, ls_lanes);
+}
+
 // The calibrated solver's branch check takes each branch's sides (the signs of its singular
 // measures) from one regular pose: they must hold at every pose, on every preset.
 void test_branch_sides() {
@@ -701,6 +756,7 @@ int main() {
   test_calibrated<float>(8e-6, 1e-3, 0.98);
   test_branch_sides();
   test_lanes_match_scalar();
+  test_roots_from_centre();
   test_branches<double>();
   test_branches<float>();
   test_atan2<double>(3.0);
