@@ -620,6 +620,55 @@ void test_branch_sweep() {
         search.x - 0.53);
 }
 
+// FineSamples: breadth first, every sample subdivide takes on each branch of a cyclic sweep
+// and no other, a level's asked for together; branch_starts reading them finds what it finds
+// solving each sample itself. Branch 0 turns fast (q = 3 sin x), branch 1 has a row on
+// [1, 4] only (two folds).
+void test_fine_samples() {
+  using Vec1d = VecN<double, 1>;
+  using S = BranchSample<double, 1>;
+  constexpr int M = 2, K = 8;
+  const double two_pi = 2 * 3.141592653589793, tau = 0.25, outside = 100, nan = std::nan("");
+  const auto at = [&](int b, double x, S& s) {
+    const double r = std::remainder(x, two_pi), u = r < 0 ? r + two_pi : r;  // x in [0, 2 pi)
+    const bool row = b == 0 || (u >= 1 && u <= 4);
+    const double q = b == 0 ? 3 * std::sin(x) : row ? u : nan;
+    s = {x, Vec1d::Constant(q), row, row ? std::abs(q - 0.5) : std::numeric_limits<double>::infinity()};
+  };
+  std::array<S, M * K> c;
+  for (int k = 0; k < K; ++k)
+    for (int b = 0; b < M; ++b) at(b, two_pi * k / K, c[K * b + k]);
+  std::array<double, M * K> turns;
+  sweep_turns<double, 1, M, K>(c, true, turns);
+  FineSamples<double, 1, M, 512> fine;
+  int levels = 0, asked = 0;
+  const auto solve = [&](int n, const int* b, const double* x, S* out) {
+    ++levels, asked += n;
+    for (int i = 0; i < n; ++i) at(b[i], x[i], out[i]);
+  };
+  fine.fill<K>(c, turns, true, two_pi, tau, 6, solve);
+  int direct = 0, found = 0, missed = 0;
+  bool same_starts = true;
+  for (int b = 0; b < M; ++b) {
+    const auto solved = [&](double x, S& s) { ++direct, at(b, x, s); };
+    const auto looked_up = [&](double x, S& s) {
+      const S* f = fine.find(b, x);
+      if (f) ++found, s = *f;
+      else ++missed, at(b, x, s);
+    };
+    SearchStarts<double, 64> m1, d1, m2, d2;
+    branch_starts<6>(c.data() + K * b, K, true, two_pi, tau, outside, b, solved, m1, d1, turns.data() + K * b);
+    branch_starts<6>(c.data() + K * b, K, true, two_pi, tau, outside, b, looked_up, m2, d2, turns.data() + K * b);
+    same_starts = same_starts && m1.n == m2.n && d1.n == d2.n;
+    for (int i = 0; same_starts && i < m1.n; ++i) same_starts = m1.s[i].x == m2.s[i].x && m1.s[i].f == m2.s[i].f;
+    for (int i = 0; same_starts && i < d1.n; ++i) same_starts = d1.s[i].x == d2.s[i].x && d1.s[i].f == d2.s[i].f;
+  }
+  CHECK(direct > 20 && found == direct && missed == 0 && fine.n == direct && asked == direct && levels <= 6 &&
+            same_starts,
+        "fine samples: %d solved alone, %d found (%d missed) of %d in %d levels, same starts %d", direct, found,
+        missed, fine.n, levels, int(same_starts));
+}
+
 // A pose a half-turn away has no rotation axis in R_0T R^T - (R_0T R^T)^T: its error is pi,
 // never zero (a refinement would have called it converged).
 void test_half_turn_error() {
@@ -738,6 +787,7 @@ int main() {
   test_closest_lanes<double>();
   test_closest_lanes<float>();
   test_branch_sweep();
+  test_fine_samples();
   test_brent();
   test_half_turn_error();
   test_no_malloc<float>();

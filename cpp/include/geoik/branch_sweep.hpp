@@ -159,4 +159,82 @@ void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T perio
   }
 }
 
+/// Each of M branches' turns from coarse sample k to the next, turns[K b + k] (c and cyclic
+/// as FineSamples::fill takes them): largest_turn where both are rows, else NaN.
+template <typename T, int N, int M, int K>
+void sweep_turns(const std::array<BranchSample<T, N>, M * K>& c, bool cyclic, std::array<T, M * K>& turns) {
+  for (int i = 0; i < M * K; ++i) {
+    const int k = i % K;
+    const BranchSample<T, N>&a = c[i], &z = c[k + 1 < K ? i + 1 : i - k];
+    turns[i] = a.row && z.row && (cyclic || k + 1 < K) ? largest_turn<T, N>(a.q, z.q)
+                                                       : std::numeric_limits<T>::quiet_NaN();
+  }
+}
+
+/// Every fine sample branch_starts' subdivide will take on M branches' sweeps, found breadth
+/// first (the same intervals split at the same midpoints), so that a level's are solved
+/// together: on SIMD lanes, or every branch at a midpoint in one stack solve. branch_starts
+/// then asks for them in its own order (find); one the room did not hold it solves alone.
+template <typename T, int N, int M, int Cap> struct FineSamples {
+  std::array<BranchSample<T, N>, Cap> s;
+  std::array<std::array<short, Cap>, M> of;  // each branch's, in s
+  std::array<int, M> n_of{};
+  int n = 0;
+
+  /// Branch b's sample at x, or null.
+  const BranchSample<T, N>* find(int b, T x) const {
+    for (int i = 0; i < n_of[b]; ++i)
+      if (s[of[b][i]].x == x) return &s[of[b][i]];
+    return nullptr;
+  }
+
+  /// Fills the samples from c[K b + k], branch b's coarse sample k of K (cyclic: the last's
+  /// interval runs to the first, a period on), split as subdivide splits (tau, depth levels;
+  /// turns as sweep_turns gives them); solve(n, b, x, out) gives branch b[i]'s sample at x[i]
+  /// into out[i], i < n, a level at a time.
+  template <int K, class Solve>
+  void fill(const std::array<BranchSample<T, N>, M * K>& c, const std::array<T, M * K>& turns, bool cyclic,
+            T period, T tau, int depth, Solve& solve) {
+    using S = BranchSample<T, N>;
+    struct Part {
+      int b, t;  // t: the interval's index in turns (-1: not a coarse interval)
+      const S *a, *z;
+    };
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    std::array<Part, M * K + 2 * Cap> part, split;  // (the top level's M K, then at most 2 Cap)
+    std::array<S, M> wrap_last;  // the last sample a period back, before the first
+    std::array<int, Cap> b_of;
+    std::array<T, Cap> x_of;
+    int n_part = 0;
+    for (int b = 0; b < M; ++b) {  // the top level: every interval of every branch
+      for (int k = 0; k + 1 < K; ++k) part[n_part++] = {b, K * b + k, &c[K * b + k], &c[K * b + k + 1]};
+      if (cyclic) {
+        wrap_last[b] = c[K * b + K - 1];
+        wrap_last[b].x -= period;
+        part[n_part++] = {b, K * b + K - 1, &wrap_last[b], &c[K * b]};
+      }
+    }
+    for (int level = 0; level < depth && n < Cap; ++level) {
+      int n_split = 0;
+      for (int i = 0; i < n_part; ++i) {
+        const Part& q = part[i];
+        const T turn = !(q.a->row && q.z->row) ? nan : q.t >= 0 ? turns[q.t] : largest_turn<T, N>(q.a->q, q.z->q);
+        if (q.a->row != q.z->row || turn > tau) split[n_split++] = q;
+      }
+      const int m = std::min(n_split, Cap - n);
+      if (m == 0) break;
+      for (int i = 0; i < m; ++i) b_of[i] = split[i].b, x_of[i] = T(0.5) * (split[i].a->x + split[i].z->x);
+      solve(m, b_of.data(), x_of.data(), s.data() + n);
+      n_part = 0;
+      for (int i = 0; i < m; ++i) {
+        const S* mid = &s[n + i];
+        of[split[i].b][n_of[split[i].b]++] = short(n + i);
+        part[n_part++] = {split[i].b, -1, split[i].a, mid};
+        part[n_part++] = {split[i].b, -1, mid, split[i].z};
+      }
+      n += m;
+    }
+  }
+};
+
 }  // namespace geoik

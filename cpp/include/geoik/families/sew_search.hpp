@@ -407,14 +407,16 @@ template <typename Solver, typename T> class SewSearch {
     std::array<T, 6 * M * K> Q6;
     std::array<bool, M * K> ls;
     rows6(job, th.data(), K, Q6.data(), ls.data());
-    std::array<Sample, M * K> c;  // i = M k + b
+    std::array<Sample, M * K> c;  // branch b's sample k: c[K b + k]
     int best = 0;
-    for (int i = 0; i < M * K; ++i) {
-      c[i].x = th[i / M];
-      c[i].row = assemble(Q6.data() + 6 * i, ls[i], th[i / M], c[i].q);
-      if (!c[i].row) c[i].q = Q7::Constant(nan);
-      c[i].f = c[i].row ? value(c[i].q, nullptr) : inf;
-      if (c[i].f < c[best].f) best = i;
+    for (int i = 0; i < M * K; ++i) {  // (the rows in the solve's order, k then b)
+      const int k = i / M, b = i % M;
+      Sample& s = c[K * b + k];
+      s.x = th[k];
+      s.row = assemble(Q6.data() + 6 * i, ls[i], th[k], s.q);
+      if (!s.row) s.q = Q7::Constant(nan);
+      s.f = s.row ? value(s.q, nullptr) : inf;
+      if (s.f < c[best].f) best = K * b + k;
     }
     // Branch b's sample at x from its held-arm row (q6, ls): polished on a near arm, its
     // value (inf: the row does not reach the pose); with offer, the answer if nearer.
@@ -434,92 +436,41 @@ template <typename Solver, typename T> class SewSearch {
       if (q_out) *q_out = s.q;
       return s.f;
     };
-    if (c[best].f < outside) take(best % M, th[best / M]);  // else only the seed's own q7 may fit
-    // The fine samples each branch's bisection will take (branch_sweep.hpp's subdivide, breadth
-    // first: the same intervals split at the same midpoints), every branch at each distinct
-    // midpoint in one stack solve a level: the Panda's 170 one-branch solves a closest fall
-    // at about 48 distinct q7. A stack's row is the bits of its branch alone, so the search
-    // starts below read them as if each had been solved there (and offer them there, in
-    // their order); one the room here did not hold is solved there alone.
-    constexpr int fine_cap = 256;
-    std::array<T, M * K> turns;  // from branch b's sample k to the next: turns[M k + b]
-    turns.fill(nan);
-    std::array<Sample, fine_cap> fine;
-    std::array<std::array<short, fine_cap>, M> fine_of;  // each branch's, in fine
-    std::array<int, M> n_fine_of{};
+    if (c[best].f < outside) take(best / K, c[best].x);  // else only the seed's own q7 may fit
+    // The fine samples each branch's bisection will take, a level at a time, every branch at
+    // each distinct midpoint of a level in one stack solve: the Panda's 170 one-branch solves
+    // a closest fall at about 48 distinct q7. A stack's row is the bits of its branch alone,
+    // so the search starts below read them as if each had been solved there (and offer them
+    // there, in their order).
+    std::array<T, M * K> turns;  // from branch b's sample k to the next: turns[K b + k]
+    FineSamples<T, 7, M, 256> fine;
     {
-      struct Part {
-        int b, depth;
-        const Sample *a, *z;
+      const auto solve_level = [&](int n, const int* b, const T* x, Sample* f) {
+        std::array<T, K> mid;
+        std::array<int, K> at;  // each of a chunk's samples' midpoint in mid
+        for (int i0 = 0, i1 = 0; i0 < n; i0 = i1) {  // at most K distinct midpoints a solve
+          int n_mid = 0;
+          for (; i1 < n && i1 - i0 < K; ++i1) {
+            int k = 0;
+            while (k < n_mid && mid[k] != x[i1]) ++k;
+            if (k == n_mid) mid[n_mid++] = x[i1];
+            at[i1 - i0] = k;
+          }
+          rows6(job, mid.data(), n_mid, Q6.data(), ls.data());
+          for (int i = i0; i < i1; ++i)
+            sample(b[i], x[i], Q6.data() + 6 * (M * at[i - i0] + b[i]), ls[M * at[i - i0] + b[i]], false, f[i]);
+        }
       };
-      std::array<Part, 2 * fine_cap> part, next;
-      std::array<Sample, M> wrap_last;  // the last sample a turn back, before the first
-      std::array<Part, M * K> top;
-      std::array<T, K> mid;
-      std::array<int, 2 * fine_cap> at;  // each split part's midpoint in mid
-      int n_fine = 0, n_part = 0;
-      for (int depth = sweep_depth; depth > 0 && n_fine < fine_cap; --depth) {
-        // this level's parts: at the top every interval of every branch
-        std::array<const Part*, 2 * fine_cap> split;
-        int n_split = 0, n_mid = 0;
-        const auto consider = [&](const Part& q, T turn) {
-          const bool cut = q.a->row != q.z->row || (q.a->row && turn > T(sweep_turn));
-          if (!cut || n_split == int(split.size())) return;
-          const T x = T(0.5) * (q.a->x + q.z->x);
-          int k = 0;
-          while (k < n_mid && mid[k] != x) ++k;
-          if (k == n_mid) {
-            if (n_mid == K) return;
-            mid[n_mid++] = x;
-          }
-          at[n_split] = k, split[n_split++] = &q;
-        };
-        if (depth == sweep_depth) {
-          int n_top = 0;
-          for (int b = 0; b < M; ++b) {
-            for (int k = 0; k + 1 < K; ++k) top[n_top++] = {b, depth, &c[M * k + b], &c[M * (k + 1) + b]};
-            if (cyclic) {
-              wrap_last[b] = c[M * (K - 1) + b];
-              wrap_last[b].x -= T(2) * pi<T>();
-              top[n_top++] = {b, depth, &wrap_last[b], &c[b]};
-            }
-          }
-          for (int i = 0; i < n_top; ++i) {  // (each turn kept for branch_starts)
-            const Part& q = top[i];
-            const int k = int(q.z - c.data()) / M, from = k == 0 ? K - 1 : k - 1;
-            T& turn = turns[M * from + q.b];
-            turn = q.a->row && q.z->row ? largest_turn<T, 7>(q.a->q, q.z->q) : nan;
-            consider(q, turn);
-          }
-        } else {
-          for (int i = 0; i < n_part; ++i)
-            consider(part[i], part[i].a->row ? largest_turn<T, 7>(part[i].a->q, part[i].z->q) : nan);
-        }
-        if (n_split == 0) break;
-        rows6(job, mid.data(), n_mid, Q6.data(), ls.data());
-        int n_next = 0;
-        for (int i = 0; i < n_split && n_fine < fine_cap; ++i) {
-          const Part& q = *split[i];
-          const int k = at[i], b = q.b;
-          Sample& m = fine[n_fine];
-          sample(b, mid[k], Q6.data() + 6 * (M * k + b), ls[M * k + b], false, m);
-          fine_of[b][n_fine_of[b]++] = short(n_fine++);
-          next[n_next++] = {b, depth - 1, q.a, &m};
-          next[n_next++] = {b, depth - 1, &m, q.z};
-        }
-        std::copy(next.begin(), next.begin() + n_next, part.begin());
-        n_part = n_next;
-      }
+      sweep_turns<T, 7, M, K>(c, cyclic, turns);
+      fine.template fill<K>(c, turns, cyclic, T(2) * pi<T>(), T(sweep_turn), sweep_depth, solve_level);
     }
     // Each branch's search starts, its intervals bisected where needed (every fine sample an
     // answer as it is).
     SearchStarts<T, 64> minima, dips;
     int eval_b = 0;
     const auto eval = [&](T x, Sample& s) {
-      for (int i = 0; i < n_fine_of[eval_b]; ++i) {
-        const Sample& f = fine[fine_of[eval_b][i]];
-        if (f.x != x) continue;
-        s = f;
+      if (const Sample* f = fine.find(eval_b, x)) {
+        s = *f;
         if (s.f < outside && s.f < out.distance) {  // (as take offers it)
           Q7 shifted;
           value(s.q, &shifted);
@@ -531,13 +482,10 @@ template <typename Solver, typename T> class SewSearch {
       s.f = take(eval_b, x, &s.q);
       s.row = s.q.allFinite();
     };
-    std::array<Sample, K> coarse;
-    std::array<T, K> coarse_turns;
     for (int b = 0; b < M; ++b) {
       eval_b = b;
-      for (int k = 0; k < K; ++k) coarse[k] = c[M * k + b], coarse_turns[k] = turns[M * k + b];
-      branch_starts<sweep_depth>(coarse.data(), K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima, dips,
-                                 coarse_turns.data());
+      branch_starts<sweep_depth>(c.data() + K * b, K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima,
+                                 dips, turns.data() + K * b);
     }
     minima.keep_best(candidates);
     // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2

@@ -355,25 +355,17 @@ template <typename T> class SRSSolver {
       if (d < outside && d < out.distance) out = {s, ls, b, d, lanes::wrap_to_pi(One{psi}).v};
       return d;
     };
-    // The sweep, one stack solve.
-    std::array<T, 9 * K> Rs;
-    std::array<T, 3 * K> ps;
-    std::array<T, K> psis;
-    const T step = two_pi / T(K);
-    for (int k = 0; k < K; ++k) {
-      std::copy(R, R + 9, Rs.begin() + 9 * k);
-      std::copy(p, p + 3, ps.begin() + 3 * k);
-      psis[k] = -pi<T>() + step * T(k);
-    }
-    std::array<T, 56 * K + 56> Qs;  // (the first sample's rows again after the last, for turns)
-    std::array<bool, 8 * K> ls;
-    solve(K, Rs.data(), ps.data(), psis.data(), Qs.data(), ls.data());
-    std::copy(Qs.begin(), Qs.begin() + 56, Qs.begin() + 56 * K);
-    const auto row = [&](int i) { return Q(Eigen::Map<const Q>(Qs.data() + 7 * i)); };  // i = 8 k + b
-    // value on SIMD lanes, a row each (q: joint j of every lane's row; ls: nonzero for a
-    // least-squares row): the same bits.
+    for (int k = 0; k < 9; ++k)
+      if (!std::isfinite(R[k]) || (k < 3 && !std::isfinite(p[k]))) return out;  // no solution
     using SIMD = lanes::Pack<T>;
     constexpr int W = SIMD::size;
+    using Pkt = typename SIMD::Packet;
+    lanes::PoseIn<T, Pkt> X;  // the pose in every lane
+    for (int r = 0; r < 3; ++r)
+      for (int col = 0; col < 3; ++col) X.R[r][col] = SIMD::all(R[3 * r + col]);
+    X.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
+    // value on SIMD lanes, a row each (q: joint j of every lane's row; ls: nonzero for a
+    // least-squares row): the same bits.
     const auto value_lanes = [&](const SIMD* q, SIMD ls_x) {
       SIMD finite = lanes::less_equal(SIMD::all(T(0)), SIMD::all(T(0)));
       for (int j = 0; j < 7; ++j) finite = finite & lanes::less(lanes::abs(q[j]), SIMD::all(inf));
@@ -382,45 +374,97 @@ template <typename T> class SRSSolver {
       const SIMD exact = lanes::less_equal(lanes::abs(ls_x), SIMD::all(T(0)));
       return lanes::select(finite, lanes::select(exact, d, d_ls), SIMD::all(inf));
     };
-    // Each row's value, and each branch's turn to the next sample (subdivide's test).
-    static_assert((8 * K) % W == 0, "closest<K>: the sweep's 8 K rows in whole SIMD passes");
-    std::array<T, 8 * K> c, turns;
-    for (int i = 0; i < 8 * K; i += W) {
-      std::array<SIMD, 7> q, q_next;
-      alignas(64) std::array<T, W> ls_i;
-      for (int j = 0; j < 7; ++j) {
-        q[j] = {Eigen::internal::pgather<T, typename SIMD::Packet>(Qs.data() + 7 * i + j, 7)};
-        q_next[j] = {Eigen::internal::pgather<T, typename SIMD::Packet>(Qs.data() + 7 * (i + 8) + j, 7)};
+    // The sweep, W angles a pass, every branch. Each branch's joints are kept along psi
+    // (qs[b][j][k]; its flags ls[b][k]), so that the rows' values and their turns to the next
+    // sample come W samples at a time, from loads (gathered from rows they took a sixth of a
+    // closest).
+    const T step = two_pi / T(K);
+    alignas(64) std::array<T, K + W> psis;  // (a last pass padded with the last angle)
+    for (int k = 0; k < K + W; ++k) psis[k] = -pi<T>() + step * T(std::min(k, K - 1));
+    alignas(64) std::array<std::array<std::array<T, K + W>, 7>, 8> qs;  // (then sample 0 again at K)
+    alignas(64) std::array<std::array<T, K + W>, 8> ls;
+    for (int k0 = 0; k0 < K; k0 += W) {
+      std::array<lanes::CS<T, Pkt>, 1> cs;
+      lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(psis.data() + k0)}, cs);
+      lanes::SolutionsOut<T, Pkt, 8, 7> o;
+      solve_lanes(X, cs[0], o);
+      for (int b = 0; b < 8; ++b) {
+        for (int j = 0; j < 7; ++j) o.q[b][j].store(qs[b][j].data() + k0);
+        o.ls[b].store(ls[b].data() + k0);
       }
-      for (int l = 0; l < W; ++l) ls_i[l] = T(ls[i + l]);
-      value_lanes(q.data(), SIMD::load(ls_i.data())).store(c.data() + i);
-      largest_turn_lanes<T, 7>(q.data(), q_next.data()).store(turns.data() + i);
+    }
+    std::array<Sample, 8 * K> c;  // branch b's sample k: c[K b + k]
+    std::array<T, 8 * K> turns;   // from c[K b + k] to the next sample (sweep_turns)
+    for (int b = 0; b < 8; ++b) {
+      for (int j = 0; j < 7; ++j) qs[b][j][K] = qs[b][j][0];
+      for (int k0 = 0; k0 < K; k0 += W) {
+        std::array<SIMD, 7> q, q_next;
+        for (int j = 0; j < 7; ++j)
+          q[j] = SIMD::load(qs[b][j].data() + k0), q_next[j] = SIMD::load(qs[b][j].data() + k0 + 1);
+        alignas(64) std::array<T, W> f, turn;
+        value_lanes(q.data(), SIMD::load(ls[b].data() + k0)).store(f.data());
+        largest_turn_lanes<T, 7>(q.data(), q_next.data()).store(turn.data());
+        for (int l = 0; l < W && k0 + l < K; ++l) {
+          Sample& s = c[K * b + k0 + l];
+          s.x = psis[k0 + l], s.f = f[l];
+          for (int j = 0; j < 7; ++j) s.q[j] = qs[b][j][k0 + l];
+          s.row = std::abs(ls[b][k0 + l]) <= T(0) && s.q.allFinite();
+          turns[K * b + k0 + l] = turn[l];
+        }
+      }
     }
     int best = 0;
-    for (int i = 1; i < 8 * K; ++i)
-      if (c[i] < c[best]) best = i;
-    if (c[best] < outside) offer(row(best), ls[best], best % 8, psis[best / 8]);
-    // Each branch's search starts, its intervals bisected where needed (every fine sample an
-    // answer as it is).
+    for (int k = 0; k < K; ++k)  // (the first of equals in the order k, then b)
+      for (int b = 0; b < 8; ++b)
+        if (c[K * b + k].f < c[best].f) best = K * b + k;
+    if (c[best].f < outside) offer(c[best].q, !c[best].row, best / K, c[best].x);
+    // The fine samples each branch's bisection will take, a level at a time on SIMD lanes,
+    // a sample a lane (about 33 a closest on the iiwa 14, one at a time a sixth of its time).
+    // A lane's row is the bits of its branch alone, so the search starts below read them as
+    // if each had been solved there (and offer them there, in their order).
+    FineSamples<T, 7, 8, 256> fine;
+    {
+      const auto solve_level = [&](int n, const int* b, const T* x, Sample* f) {
+        for (int i0 = 0; i0 < n; i0 += W) {
+          const int m_i = std::min(W, n - i0);
+          alignas(64) std::array<T, W> xs, bs, fs, ls_l;
+          for (int l = 0; l < W; ++l) xs[l] = x[i0 + std::min(l, m_i - 1)], bs[l] = T(b[i0 + std::min(l, m_i - 1)]);
+          std::array<lanes::CS<T, Pkt>, 1> cs;
+          lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(xs.data())}, cs);
+          lanes::SolutionsOut<T, Pkt, 1, 7> o;
+          solve_branch_lanes(X, cs[0], SIMD::load(bs.data()), o);
+          value_lanes(o.q[0], o.ls[0]).store(fs.data());
+          o.ls[0].store(ls_l.data());
+          alignas(64) std::array<std::array<T, W>, 7> q;
+          for (int j = 0; j < 7; ++j) o.q[0][j].store(q[j].data());
+          for (int l = 0; l < m_i; ++l) {
+            Sample& s = f[i0 + l];
+            s.x = xs[l], s.f = fs[l];
+            for (int j = 0; j < 7; ++j) s.q[j] = q[j][l];
+            s.row = std::abs(ls_l[l]) <= T(0) && s.q.allFinite();
+          }
+        }
+      };
+      fine.template fill<K>(c, turns, true, two_pi, T(sweep_turn), sweep_depth, solve_level);
+    }
+    // Each branch's search starts (every fine sample an answer as it is).
     SearchStarts<T, 64> minima, dips;
     int eval_b = 0;
     const auto eval = [&](T x, Sample& s) {
+      if (const Sample* f = fine.find(eval_b, x)) {
+        s = *f;
+        if (s.f < outside && s.f < out.distance) offer(s.q, !s.row, eval_b, x);  // (as offer takes it)
+        return;
+      }
       Q q;
       bool ls_x;
       solve_branch(R, p, x, eval_b, q, ls_x);
       s = {x, q, !ls_x && q.allFinite(), offer(q, ls_x, eval_b, x)};
     };
-    std::array<Sample, K> coarse;
-    std::array<T, K> coarse_turns;
     for (int b = 0; b < 8; ++b) {
-      for (int k = 0; k < K; ++k) {
-        const int i = 8 * k + b;
-        coarse[k] = {psis[k], row(i), !ls[i] && row(i).allFinite(), c[i]};
-        coarse_turns[k] = turns[i];
-      }
       eval_b = b;
-      branch_starts<sweep_depth>(coarse.data(), K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips,
-                                 coarse_turns.data());
+      branch_starts<sweep_depth>(c.data() + K * b, K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips,
+                                 turns.data() + K * b);
     }
     minima.keep_best(candidates);
     std::array<SearchStart<T>, 129> starts;
@@ -463,13 +507,6 @@ template <typename T> class SRSSolver {
     // its bracket, from its sample's value. A dip's search stops where its violation exceeds
     // its slope bound times its bracket: the least violation there is above zero.
     alignas(64) std::array<T, W> xs, fs, br;
-    const lanes::PoseIn<T, typename SIMD::Packet> X = [&] {
-      lanes::PoseIn<T, typename SIMD::Packet> Y;
-      for (int r = 0; r < 3; ++r)
-        for (int col = 0; col < 3; ++col) Y.R[r][col] = SIMD::all(R[3 * r + col]);
-      Y.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
-      return Y;
-    }();
     const auto eval_lanes = [&](const std::array<T, W>& x, std::array<T, W>& fx) {  // fx = value at x
       std::array<lanes::CS<T, typename SIMD::Packet>, 1> cs;
       lanes::sincos_lanes<T, typename SIMD::Packet, 1>({SIMD::load(x.data())}, cs);
