@@ -557,10 +557,18 @@ void test_brent() {
   const auto smooth = [](double x) { return 1 + (x - 0.3) * (x - 0.3) + 0.1 * std::pow(x - 0.3, 3); };
   const double x_smooth = run(smooth, -1.0, 1.0, 0.0, true, n_smooth);
   const double x_golden = run(smooth, -1.0, 1.0, 0.0, false, n_golden);
-  // (x to 1e-7: past sqrt(eps) the function's rounding hides the minimum from both)
-  CHECK(std::abs(x_smooth - 0.3) < 1e-7 && std::abs(x_golden - 0.3) < 1e-7 && n_smooth <= 25 &&
-            2 * n_smooth < n_golden,
+  // (x to 1e-7: past sqrt(eps) the function's rounding hides the minimum from both; the
+  // parabolas stop there, where three points and the best differ by rounding alone)
+  CHECK(std::abs(x_smooth - 0.3) < 1e-7 && std::abs(x_golden - 0.3) < 1e-7 && n_smooth <= 12 &&
+            4 * n_smooth < n_golden && smooth(x_smooth) - 1 <= 4e-16,
         "smooth: x %.17g in %d evaluations (golden sections %d)", x_smooth, n_smooth, n_golden);
+  // A shallow minimum (curvature 1e-6): rounding hides it within 1.5e-5, and the search must
+  // not stop short of that by taking values that differ by rounding for a minimum.
+  int n_flat;
+  const auto flat = [](double x) { return 1 + 1e-6 * (x - 0.3) * (x - 0.3); };
+  const double x_flat = run(flat, -1.0, 1.0, 0.0, true, n_flat);
+  CHECK(std::abs(x_flat - 0.3) < 1e-4 && flat(x_flat) - 1 <= 4e-16, "shallow: x - 0.3 = %g in %d",
+        x_flat - 0.3, n_flat);
   const double x_kink = run([](double x) { return std::abs(x - 0.3); }, -1.0, 1.0, 0.0, false, n_kink);
   CHECK(std::abs(x_kink - 0.3) <= 4 * tol && n_kink <= 60, "kink: x - 0.3 = %g in %d", x_kink - 0.3, n_kink);
   const double x_end = run([](double x) { return x; }, -1.0, 1.0, 0.0, true, n_end);
