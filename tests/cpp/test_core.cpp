@@ -504,7 +504,7 @@ template <typename T> void test_closest_lanes() {
   lower[2] = -inf, upper[4] = inf, upper[5] = lower[5] + T(7);  // open sides, a turn and more
   w << T(1), T(0.5), T(2), T(1), T(1.5), T(1), T(0.25);
   const T outside = T(2) * distance_bound<T, 7>(seed, lower, upper, w);
-  int same = 0, total = 0;
+  int same = 0, total = 0, edges = 0, edges_right = 0;
   for (int pass = 0; pass < 200; ++pass) {
     std::array<Q, W> a, b;
     alignas(64) std::array<std::array<T, W>, 7> qa, qb;
@@ -538,8 +538,29 @@ template <typename T> void test_closest_lanes() {
         ++total;
       }
     }
+    // The edge's signed angle: the same values beside it; negative exactly where a shift
+    // fits; limit_edge's bits; moving one joint by dq moves it by at most |dq|.
+    const int j_moved = pass % 7;
+    const T dq = T(1e-3) * (u(rng) - T(0.5));
+    std::array<Pk, 7> pc = pa;
+    pc[j_moved] = pc[j_moved] + Pk::all(dq);
+    alignas(64) std::array<T, W> with_edge, g, g_moved;
+    Pk edge, edge_moved;
+    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, JointMetric::l2, w, outside, &edge).store(with_edge.data());
+    limited_distance_lanes<T, 7>(pc.data(), seed, lower, upper, JointMetric::l2, w, outside, &edge_moved);
+    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, JointMetric::l2, w, outside).store(dist.data());
+    edge.store(g.data()), edge_moved.store(g_moved.data());
+    for (int l = 0; l < W; ++l) {
+      if (!a[l].allFinite()) continue;
+      ++edges;
+      const bool fits = with_edge[l] < outside;
+      edges_right += with_edge[l] == dist[l] && (g[l] < T(0)) == fits && g[l] != T(0) &&
+                     g[l] == limit_edge<T, 7>(a[l], lower, upper, fits) &&
+                     std::abs(g_moved[l] - g[l]) <= std::abs(dq) * T(1.0001) + T(64) * std::numeric_limits<T>::epsilon();
+    }
   }
   CHECK(same == total, "lanes against scalar: %d of %d values the same", same, total);
+  CHECK(edges > 100 && edges_right == edges, "the edge's signed angle: %d of %d right", edges_right, edges);
 }
 
 // Brent's search: a smooth minimum inside the bracket in a few evaluations (parabolas), a kink
@@ -577,6 +598,30 @@ void test_brent() {
                             0.5, true, n_edge);
   CHECK(x_edge >= 0.2 && x_edge - 0.2 <= 4 * tol, "least at the edge of the finite: x - 0.2 = %g in %d",
         x_edge - 0.2, n_edge);
+  // An edge with its signed angle g (a joint past its limit at 0.2 + 0.1 sin: beyond it f
+  // jumps to 10 plus the violation): regula falsi closes on it, with parabolas or golden
+  // sections; without g the same search takes golden sections to it. And a minimum inside,
+  // next to the edge, is not taken for it.
+  const auto g = [](double x) { return 0.2 + 0.1 * std::sin(x) - x; };  // edge at 0.2222...
+  for (const bool parabolic : {true, false}) {
+    int n_g, n_plain;
+    const auto near_edge = [&](double x0, double x_min, bool with_g, int& evals) {
+      const auto f = [&](double x) { return g(x) > 0 ? 10 + g(x) : (x - x_min) * (x - x_min); };
+      Brent<double> s(-1.0, 1.0, x0, f(x0), tol, parabolic);
+      double x;
+      for (evals = 0; evals < 200 && s.propose(x); ++evals) s.take(f(x), with_g ? g(x) : std::nan(""));
+      return s;
+    };
+    const Brent<double> s_g = near_edge(0.6, 0.0, true, n_g), s_plain = near_edge(0.6, 0.0, false, n_plain);
+    CHECK(g(s_g.x) <= 0 && s_g.x - s_g.a <= 4 * tol && std::abs(s_g.x - s_plain.x) <= 4 * tol && n_g <= 20 &&
+              n_plain >= 40,
+          "an edge (parabolas %d): x %.17g in %d evaluations, %.17g in %d without g", int(parabolic), s_g.x, n_g,
+          s_plain.x, n_plain);
+    int n_inside;  // (f falls from x0 toward the edge, then rises again 0.03 before it)
+    const Brent<double> s_in = near_edge(0.6, 0.25, true, n_inside);
+    CHECK(std::abs(s_in.x - 0.25) < 1e-7, "a minimum beside the edge (parabolas %d): x - 0.25 = %g in %d",
+          int(parabolic), s_in.x - 0.25, n_inside);
+  }
 }
 
 // The 7R searches' sweep (branch_sweep.hpp) on one-joint branches: a fold placed within the

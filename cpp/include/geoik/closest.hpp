@@ -56,6 +56,27 @@ T limit_violation(const VecN<T, N>& q, const VecN<T, N>& lower, const VecN<T, N>
   return v;
 }
 
+/// The signed angle from q to the edge of the limits (widened by limit_violation's slack):
+/// the largest over the limited joints of -(q_j's margin to its nearer limit) within them,
+/// +(its angle past the nearer limit) beyond; continuous through each edge, its sign made
+/// that of `fits` (whether nearest_shift finds a shift: negative if so, else positive).
+/// Brent's search closes on an edge with it; -inf where no joint is limited.
+template <typename T, int N>
+T limit_edge(const VecN<T, N>& q, const VecN<T, N>& lower, const VecN<T, N>& upper, bool fits) {
+  const T two_pi = T(2) * pi<T>(), slack = T(1e-12) * two_pi;
+  T g = -std::numeric_limits<T>::infinity();
+  for (int j = 0; j < N; ++j) {
+    const T width = upper[j] - lower[j];
+    if (!(width < two_pi)) continue;
+    const T x = (q[j] - lower[j]) - two_pi * std::floor((q[j] - lower[j]) * (T(1) / two_pi));  // [0, 2 pi)
+    const bool out = width + slack < x && x < two_pi - slack;
+    const T margin = two_pi - slack <= x ? x - (two_pi - slack) : std::min(x + slack, (width + slack) - x);
+    g = std::max(g, out ? std::min(x - (width + slack), (two_pi - slack) - x) : -margin);
+  }
+  const T tiny = std::numeric_limits<T>::min();
+  return fits ? std::min(g, -tiny) : std::max(g, tiny);
+}
+
 /// The largest joint turn between a and b, each difference taken within [-pi, pi] (by
 /// rounding: std::remainder is exact but ten times as slow, and a sweep takes thousands);
 /// NaN where a row is NaN.
@@ -129,13 +150,15 @@ T limited_distance(const VecN<T, N>& q, const VecN<T, N>& seed, const VecN<T, N>
 
 /// limited_distance of one row a lane (q[j], j < N: joint j of each lane's row), lane by
 /// lane the scalar function's arithmetic in its order, so its bits: a search values a stack
-/// of rows at once (a 7R sweep, the rows its lanes refine).
+/// of rows at once (a 7R sweep, the rows its lanes refine). With `edge`, also limit_edge
+/// there (its bits).
 template <typename T, int N, typename Pk>
 Pk limited_distance_lanes(const Pk* q, const VecN<T, N>& seed, const VecN<T, N>& lower,
-                          const VecN<T, N>& upper, JointMetric metric, const VecN<T, N>& w, T outside) {
+                          const VecN<T, N>& upper, JointMetric metric, const VecN<T, N>& w, T outside,
+                          Pk* edge = nullptr) {
   const T two_pi = T(2) * pi<T>(), inv_two_pi = T(1) / two_pi, slack = T(1e-12);
-  const T edge = T(1e-12) * two_pi;  // limit_violation's slack
-  Pk d = Pk::all(T(0)), v = Pk::all(T(0));
+  const T slack_x = T(1e-12) * two_pi;  // limit_violation's slack
+  Pk d = Pk::all(T(0)), v = Pk::all(T(0)), g = Pk::all(-std::numeric_limits<T>::infinity());
   Pk fits = lanes::less_equal(Pk::all(T(0)), Pk::all(T(0)));  // nearest_shift finds a shift
   for (int j = 0; j < N; ++j) {
     const Pk k_lo = lanes::ceil((lower[j] - q[j]) * inv_two_pi - slack);
@@ -147,8 +170,17 @@ Pk limited_distance_lanes(const Pk* q, const VecN<T, N>& seed, const VecN<T, N>&
     const T width = upper[j] - lower[j];
     if (!(width < two_pi)) continue;
     const Pk x = (q[j] - lower[j]) - two_pi * lanes::floor((q[j] - lower[j]) * (T(1) / two_pi));
-    const Pk out = lanes::less(Pk::all(width + edge), x) & lanes::less(x, Pk::all(two_pi - edge));
+    const Pk out = lanes::less(Pk::all(width + slack_x), x) & lanes::less(x, Pk::all(two_pi - slack_x));
     v = lanes::select(out, lanes::max(v, lanes::min(x - width, two_pi - x)), v);
+    if (edge) {  // (the limits widened by the slack, as `out` takes them)
+      const Pk margin = lanes::select(lanes::less_equal(Pk::all(two_pi - slack_x), x), x - (two_pi - slack_x),
+                                      lanes::min(x + slack_x, (width + slack_x) - x));
+      g = lanes::max(g, lanes::select(out, lanes::min(x - (width + slack_x), (two_pi - slack_x) - x), -margin));
+    }
+  }
+  if (edge) {  // its sign the row's: within the limits where a shift fits
+    const Pk tiny = Pk::all(std::numeric_limits<T>::min());
+    *edge = lanes::select(fits, lanes::min(g, -tiny), lanes::max(g, tiny));
   }
   if (metric == JointMetric::l2) d = lanes::sqrt(d);
   return lanes::select(fits, d, outside + v);

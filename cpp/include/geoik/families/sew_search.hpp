@@ -489,14 +489,17 @@ template <typename Solver, typename T> class SewSearch {
     }
     minima.keep_best(candidates);
     // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2
-    // alone (srs.hpp's closest says why). A dip's search stops where its violation exceeds
-    // its slope bound times its bracket: the least violation there is above zero.
+    // alone, and at an edge of the limits regula falsi on the row's angle to it (srs.hpp's
+    // closest says why). A dip's search stops where its violation exceeds its slope bound
+    // times its bracket: the least violation there is above zero.
     const auto refine = [&](const SearchStart<T>& st) {  // a near arm's start polished first
       Brent<T> search(st.lo, st.hi, st.x, near_ ? take(st.b, st.x) : st.f, T(4e-12), metric == JointMetric::l2);
       T x;
       for (int it = 0; it < iterations; ++it) {
         if (dip_exhausted(search, st.slope, outside) || !search.propose(x)) break;
-        search.take(take(st.b, x));
+        Q7 q;
+        const T f = take(st.b, x, &q);  // and a row's signed angle to the edge of the limits
+        search.take(f, q.allFinite() ? limit_edge<T, 7>(q, lower, upper, f < outside) : nan);
       }
     };
     for (int i = 0; i < minima.n; ++i) refine(minima.s[i]);

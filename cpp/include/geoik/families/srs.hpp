@@ -365,13 +365,15 @@ template <typename T> class SRSSolver {
       for (int col = 0; col < 3; ++col) X.R[r][col] = SIMD::all(R[3 * r + col]);
     X.p = {SIMD::all(p[0]), SIMD::all(p[1]), SIMD::all(p[2])};
     // value on SIMD lanes, a row each (q: joint j of every lane's row; ls: nonzero for a
-    // least-squares row): the same bits.
-    const auto value_lanes = [&](const SIMD* q, SIMD ls_x) {
+    // least-squares row): the same bits. With `edge`, an exact row's signed angle to the
+    // edge of the limits (limited_distance_lanes), NaN for any other.
+    const auto value_lanes = [&](const SIMD* q, SIMD ls_x, SIMD* edge = nullptr) {
       SIMD finite = lanes::less_equal(SIMD::all(T(0)), SIMD::all(T(0)));
       for (int j = 0; j < 7; ++j) finite = finite & lanes::less(lanes::abs(q[j]), SIMD::all(inf));
-      const SIMD d = limited_distance_lanes<T, 7>(q, seed, lower, upper, m, weights, outside);
+      const SIMD d = limited_distance_lanes<T, 7>(q, seed, lower, upper, m, weights, outside, edge);
       const SIMD d_ls = lanes::select(lanes::less(d, SIMD::all(outside)), d + penalty, SIMD::all(inf));
       const SIMD exact = lanes::less_equal(lanes::abs(ls_x), SIMD::all(T(0)));
+      if (edge) *edge = lanes::select(finite & exact, *edge, SIMD::all(std::numeric_limits<T>::quiet_NaN()));
       return lanes::select(finite, lanes::select(exact, d, d_ls), SIMD::all(inf));
     };
     // The sweep, W angles a pass, every branch. Each branch's joints are kept along psi
@@ -497,22 +499,27 @@ template <typename T> class SRSSolver {
       }
       if (bracketed) starts[n_cand++] = {psi_seed - step, psi_seed + step, psi_seed, d_seed, inf, b_seed};
     }
-    // Brent stops at a bracket of about 4 tol = 1.6e-11 rad, as 48 golden sections did. l2's
-    // distance is smooth in psi but where a joint leaves its limits (its least there is the
-    // edge, which psi to 1e-8 would miss by 1e-8 rad): parabolas, 32 evaluations a closest
-    // against golden sections' 50 (the iiwa 14, 300 poses); l1 and linf have kinks, where
-    // parabolas only slow golden sections down.
+    // Brent stops at a bracket of about 4 tol = 1.6e-11 rad, as 48 golden sections did, or
+    // where a smooth minimum's values differ by rounding alone. l2's distance is smooth in
+    // psi but where a joint leaves its limits (its least there is the edge, which psi to
+    // 1e-8 would miss by 1e-8 rad): parabolas; l1 and linf have kinks, where parabolas only
+    // slow golden sections down. At an edge each value comes with its row's signed angle
+    // to the edge (limit_edge), on which the search closes by regula falsi: on the iiwa 14
+    // (1024 poses, l2) a closest's rounds of SIMD evaluations went 33.6 -> 22.6 with the
+    // rounding stop and -> 11.4 with the edges, a search at most 35 evaluations (was 51).
     const T tol = T(4e-12);
     // Brent's search (brent.hpp) on the starts, one a SIMD lane, each on its branch within
     // its bracket, from its sample's value. A dip's search stops where its violation exceeds
     // its slope bound times its bracket: the least violation there is above zero.
-    alignas(64) std::array<T, W> xs, fs, br;
-    const auto eval_lanes = [&](const std::array<T, W>& x, std::array<T, W>& fx) {  // fx = value at x
-      std::array<lanes::CS<T, typename SIMD::Packet>, 1> cs;
+    alignas(64) std::array<T, W> xs, fs, gs, br;
+    const auto eval_lanes = [&](const std::array<T, W>& x, std::array<T, W>& fx, std::array<T, W>& gx) {
+      std::array<lanes::CS<T, typename SIMD::Packet>, 1> cs;  // fx, gx: value and edge at x
       lanes::sincos_lanes<T, typename SIMD::Packet, 1>({SIMD::load(x.data())}, cs);
       lanes::SolutionsOut<T, typename SIMD::Packet, 1, 7> o;
       solve_branch_lanes(X, cs[0], SIMD::load(br.data()), o);
-      value_lanes(o.q[0], o.ls[0]).store(fx.data());
+      SIMD g;
+      value_lanes(o.q[0], o.ls[0], &g).store(fx.data());
+      g.store(gx.data());
     };
     // A lane whose search ends takes the next start, so that lanes idle only once the
     // starts run out (the minima's searches take 30 to 50 evaluations, the dips' about 5:
@@ -546,9 +553,9 @@ template <typename T> class SRSSolver {
         any = any || busy[l];
       }
       if (!any) break;
-      eval_lanes(xs, fs);
+      eval_lanes(xs, fs, gs);
       for (int l = 0; l < W; ++l)
-        if (busy[l]) search[l].take(fs[l]), ++taken[l];
+        if (busy[l]) search[l].take(fs[l], gs[l]), ++taken[l];
     }
     for (int i = 0; i < n_cand; ++i) {
       if (std::isnan(least[i])) continue;
