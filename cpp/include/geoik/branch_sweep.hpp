@@ -88,6 +88,50 @@ template <typename T> bool dip_exhausted(const Brent<T>& search, T slope, T outs
   return search.fx >= outside && search.fx - outside > slope * (search.b - search.a);
 }
 
+/// Brent's searches from starts[0, n), W side by side (brent.hpp), each on its branch within
+/// its bracket from its sample's value, to the tolerance tol (parabolas where `parabolic`),
+/// at most `iterations` evaluations, a dip's search stopped once dip_exhausted.
+/// eval(x, b, busy, f, g) values the W points x[l] on branches b[l] at once: f[l] the
+/// search's value, g[l] the row's signed angle to the edge of the limits (limit_edge; NaN
+/// where it has none) for the lanes with busy[l] (idle lanes hold a busy lane's point).
+/// A lane whose search ends takes the next start, so that lanes idle only once the starts
+/// run out (the minima's searches take 10 to 35 evaluations, the dips' about 5). least[i]:
+/// where start i's search ended, if below outside (NaN: no window found).
+template <int W, typename T, class Eval>
+void search_lanes(const SearchStart<T>* starts, int n, T tol, bool parabolic, int iterations, T outside, Eval& eval,
+                  T* least) {
+  std::array<Brent<T>, W> search;
+  std::array<int, W> taken, job;  // the lane's evaluations so far, and its start
+  std::array<bool, W> busy{};
+  alignas(64) std::array<T, W> x, f, g;
+  std::array<int, W> b;
+  int next = 0;
+  for (;;) {
+    int first_busy = -1;
+    for (int l = 0; l < W; ++l) {
+      while (busy[l] || next < n) {
+        if (!busy[l]) {
+          const SearchStart<T>& st = starts[job[l] = next++];
+          b[l] = st.b, taken[l] = 0, busy[l] = true;
+          search[l] = Brent<T>(st.lo, st.hi, st.x, st.f, tol, parabolic);
+        }
+        if (taken[l] < iterations && !dip_exhausted(search[l], starts[job[l]].slope, outside) &&
+            search[l].propose(x[l]))
+          break;
+        busy[l] = false;
+        least[job[l]] = search[l].fx < outside ? search[l].x : std::numeric_limits<T>::quiet_NaN();
+      }
+      if (busy[l] && first_busy < 0) first_busy = l;
+    }
+    if (first_busy < 0) return;
+    for (int l = 0; l < W; ++l)
+      if (!busy[l]) x[l] = x[first_busy], b[l] = b[first_busy];
+    eval(x.data(), b.data(), busy.data(), f.data(), g.data());
+    for (int l = 0; l < W; ++l)
+      if (busy[l]) search[l].take(f[l], g[l]), ++taken[l];
+  }
+}
+
 /// Fixed room for search starts; once full, a start replaces the worst if it is better.
 template <typename T, int C> struct SearchStarts {
   std::array<SearchStart<T>, C> s;

@@ -488,25 +488,15 @@ template <typename Solver, typename T> class SewSearch {
                                  dips, turns.data() + K * b);
     }
     minima.keep_best(candidates);
-    // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2
-    // alone, and at an edge of the limits regula falsi on the row's angle to it (srs.hpp's
-    // closest says why). A dip's search stops where its violation exceeds its slope bound
-    // times its bracket: the least violation there is above zero.
-    const auto refine = [&](const SearchStart<T>& st) {  // a near arm's start polished first
-      Brent<T> search(st.lo, st.hi, st.x, near_ ? take(st.b, st.x) : st.f, T(4e-12), metric == JointMetric::l2);
-      T x;
-      for (int it = 0; it < iterations; ++it) {
-        if (dip_exhausted(search, st.slope, outside) || !search.propose(x)) break;
-        Q7 q;
-        const T f = take(st.b, x, &q);  // and a row's signed angle to the edge of the limits
-        search.take(f, q.allFinite() ? limit_edge<T, 7>(q, lower, upper, f < outside) : nan);
-      }
-    };
-    for (int i = 0; i < minima.n; ++i) refine(minima.s[i]);
-    for (int i = 0; i < dips.n; ++i) refine(dips.s[i]);
+    std::array<SearchStart<T>, 129> starts;
+    int n_starts = 0;
+    for (int i = 0; i < minima.n; ++i) starts[n_starts++] = minima.s[i];
+    for (int i = 0; i < dips.n; ++i) starts[n_starts++] = dips.s[i];
     // The seed's own held angle, every branch: a seed on the self-motion (the joints the arm
     // is at) is found there, even where its branch is out of the limits or missing at the
-    // samples either side (beside a limit or a fold). The branch nearest there refined too.
+    // samples either side (beside a limit or a fold). The branch nearest there refined too,
+    // where the own angle is a minimum between its branch's values a step either side (each
+    // an answer as it is); where one is lower the least is beyond it.
     const T own = std::min(std::max(wrap(seed[j]), lo), hi);
     int own_b = -1;
     T own_d = inf;
@@ -514,15 +504,40 @@ template <typename Solver, typename T> class SewSearch {
       const T d = take(b, own);
       if (d < outside && d < own_d) own_d = d, own_b = b;
     }
-    // Refined where the own angle is a minimum between its branch's values a step either side
-    // (each an answer as it is); where one is lower the least is beyond it.
-    if (own_b < 0) return out;
-    bool bracketed = true;
+    bool bracketed = own_b >= 0;
     for (const T end : {own - step, own + step})
       if (bracketed && (cyclic || (end >= lo && end <= hi))) bracketed = !(take(own_b, end) < own_d);
-    T a = own - step, z = own + step;
-    if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
-    if (bracketed) refine({a, z, own, own_d, inf, own_b});
+    if (bracketed) {
+      T a = own - step, z = own + step;
+      if (!cyclic) a = std::max(a, lo), z = std::min(z, hi);
+      starts[n_starts++] = {a, z, own, own_d, inf, own_b};
+    }
+    if (near_)  // a near arm's starts from their polished rows
+      for (int i = 0; i < n_starts; ++i) starts[i].f = take(starts[i].b, starts[i].x);
+    // Brent between the start's neighbours, to a bracket of 1.6e-11 rad; parabolas for l2
+    // alone, and at an edge of the limits regula falsi on the row's angle to it (srs.hpp's
+    // closest says why), side by side on SIMD lanes (search_lanes). Every point a search
+    // values is an answer as it is.
+    using SIMD = lanes::Pack<T>;
+    constexpr int W = SIMD::size;
+    const auto take_lanes = [&](const T* x, const int* b, const bool* busy, T* f, T* g) {
+      std::array<T, 9 * W> R6;
+      std::array<T, 3 * W> p6;
+      std::array<T, 6 * W> Q6w;
+      std::array<bool, W> ls_w;
+      poses6(job, x, W, R6.data(), p6.data());
+      lanes::solve_branches(solver_, W, R6.data(), p6.data(), b, Q6w.data(), ls_w.data());  // (row6's bits)
+      for (int l = 0; l < W; ++l) {
+        if (!busy[l]) continue;
+        Sample s;
+        sample(b[l], x[l], Q6w.data() + 6 * l, ls_w[l], true, s);
+        f[l] = s.f;
+        g[l] = s.row ? limit_edge<T, 7>(s.q, lower, upper, s.f < outside) : nan;
+      }
+    };
+    std::array<T, 129> least;
+    search_lanes<W>(starts.data(), n_starts, T(4e-12), metric == JointMetric::l2, iterations, outside, take_lanes,
+                    least.data());
     return out;
   }
 

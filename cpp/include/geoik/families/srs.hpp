@@ -508,55 +508,22 @@ template <typename T> class SRSSolver {
     // (1024 poses, l2) a closest's rounds of SIMD evaluations went 33.6 -> 22.6 with the
     // rounding stop and -> 11.4 with the edges, a search at most 35 evaluations (was 51).
     const T tol = T(4e-12);
-    // Brent's search (brent.hpp) on the starts, one a SIMD lane, each on its branch within
-    // its bracket, from its sample's value. A dip's search stops where its violation exceeds
-    // its slope bound times its bracket: the least violation there is above zero.
-    alignas(64) std::array<T, W> xs, fs, gs, br;
-    const auto eval_lanes = [&](const std::array<T, W>& x, std::array<T, W>& fx, std::array<T, W>& gx) {
-      std::array<lanes::CS<T, typename SIMD::Packet>, 1> cs;  // fx, gx: value and edge at x
-      lanes::sincos_lanes<T, typename SIMD::Packet, 1>({SIMD::load(x.data())}, cs);
-      lanes::SolutionsOut<T, typename SIMD::Packet, 1, 7> o;
+    // Brent's searches on the starts, side by side on SIMD lanes (search_lanes). Each
+    // search's least is offered after them all, in the starts' order (so that of two
+    // equally near the first stays, whichever lane ended first).
+    const auto eval_lanes = [&](const T* x, const int* b, const bool*, T* fx, T* gx) {
+      alignas(64) std::array<T, W> br;
+      for (int l = 0; l < W; ++l) br[l] = T(b[l]);
+      std::array<lanes::CS<T, Pkt>, 1> cs;
+      lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(x)}, cs);
+      lanes::SolutionsOut<T, Pkt, 1, 7> o;
       solve_branch_lanes(X, cs[0], SIMD::load(br.data()), o);
       SIMD g;
-      value_lanes(o.q[0], o.ls[0], &g).store(fx.data());
-      g.store(gx.data());
+      value_lanes(o.q[0], o.ls[0], &g).store(fx);
+      g.store(gx);
     };
-    // A lane whose search ends takes the next start, so that lanes idle only once the
-    // starts run out (the minima's searches take 30 to 50 evaluations, the dips' about 5:
-    // 4% of a closest against batches of W, measured on the iiwa 14).
-    // Each search's least is offered after them all, in the starts' order (so that of two
-    // equally near the first stays, whichever lane ended first).
-    std::array<Brent<T>, W> search;
-    std::array<T, W> bound;
-    std::array<int, W> taken, job;  // the lane's evaluations so far, and its start
-    std::array<bool, W> busy{};
     std::array<T, 129> least;  // where each start's search ended (NaN: no window found)
-    xs.fill(T(0)), br.fill(T(0));  // (idle lanes evaluate these)
-    int next = 0;
-    const auto finish = [&](int l) {
-      busy[l] = false;
-      least[job[l]] = search[l].fx < outside ? search[l].x : std::numeric_limits<T>::quiet_NaN();
-    };
-    for (;;) {
-      bool any = false;
-      for (int l = 0; l < W; ++l) {
-        while (busy[l] || next < n_cand) {
-          if (!busy[l]) {
-            const SearchStart<T>& st = starts[job[l] = next++];
-            br[l] = T(st.b), bound[l] = st.slope, taken[l] = 0, busy[l] = true;
-            search[l] = Brent<T>(st.lo, st.hi, st.x, st.f, tol, metric == 0);
-          }
-          if (taken[l] < iterations && !dip_exhausted(search[l], bound[l], outside) && search[l].propose(xs[l]))
-            break;
-          finish(l);
-        }
-        any = any || busy[l];
-      }
-      if (!any) break;
-      eval_lanes(xs, fs, gs);
-      for (int l = 0; l < W; ++l)
-        if (busy[l]) search[l].take(fs[l], gs[l]), ++taken[l];
-    }
+    search_lanes<W>(starts.data(), n_cand, tol, metric == 0, iterations, outside, eval_lanes, least.data());
     for (int i = 0; i < n_cand; ++i) {
       if (std::isnan(least[i])) continue;
       Q q;
