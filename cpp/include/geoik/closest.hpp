@@ -167,6 +167,10 @@ Pk limited_distance_lanes(const Pk* q, const VecN<T, N>& seed, const VecN<T, N>&
     const Pk k = lanes::min(lanes::max(lanes::rint((seed[j] - q[j]) * inv_two_pi), k_lo), k_hi);
     const Pk m = lanes::abs((q[j] + two_pi * k) - seed[j]) * w[j];
     d = metric == JointMetric::l1 ? d + m : metric == JointMetric::l2 ? d + m * m : lanes::max(d, m);
+  }
+  // The violation only where a row does not fit (mostly none of a pass's: the sweep values
+  // every row), the edge's angle where asked for.
+  for (int j = 0; j < N && (edge || !lanes::all(fits)); ++j) {
     const T width = upper[j] - lower[j];
     if (!(width < two_pi)) continue;
     const Pk x = (q[j] - lower[j]) - two_pi * lanes::floor((q[j] - lower[j]) * (T(1) / two_pi));

@@ -190,6 +190,11 @@ template <typename T, typename P> unsigned mask_bits(Pack<T, P> mask) { return d
 /// Whether any lane of a mask is set (Eigen's predux_any sums double lanes with horizontal
 /// adds: a fifth of the UR stack's time outside its chain, 8 calls a pass).
 template <typename T, typename P> bool any(Pack<T, P> mask) { return mask_bits(mask) != 0; }
+/// Whether every lane of a mask is set.
+template <typename T, typename P> bool all(Pack<T, P> mask) {
+  return mask_bits(mask) == (1u << Pack<T, P>::size) - 1u;
+}
+template <typename T> EIGEN_STRONG_INLINE bool all(Pack<T, T> mask) { return is_set(mask.v); }
 
 /// wrap_to_pi per lane: x - 2pi round(x / 2pi), rounding to nearest (even on ties, as
 /// nearbyint does) by adding and subtracting 1.5 * 2^(mantissa bits).
