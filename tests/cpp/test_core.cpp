@@ -674,8 +674,8 @@ void test_branch_sweep() {
 }
 
 // FineSamples: breadth first, every sample subdivide takes on each branch of a cyclic sweep
-// and no other, a level's asked for together; branch_starts reading them finds what it finds
-// solving each sample itself. Branch 0 turns fast (q = 3 sin x), branch 1 has a row on
+// and no other, a level's asked for together; branch_starts reading them, or taking them in
+// order without the bisection (Between), finds what it finds solving each sample itself. Branch 0 turns fast (q = 3 sin x), branch 1 has a row on
 // [1, 4] only (two folds).
 void test_fine_samples() {
   using Vec1d = VecN<double, 1>;
@@ -700,7 +700,7 @@ void test_fine_samples() {
     for (int i = 0; i < n; ++i) at(b[i], x[i], out[i]);
   };
   fine.fill<K>(c, turns, true, two_pi, tau, 6, solve);
-  int direct = 0, found = 0, missed = 0;
+  int direct = 0, found = 0, missed = 0, given = 0;
   bool same_starts = true;
   for (int b = 0; b < M; ++b) {
     const auto solved = [&](double x, S& s) { ++direct, at(b, x, s); };
@@ -709,17 +709,33 @@ void test_fine_samples() {
       if (f) ++found, s = *f;
       else ++missed, at(b, x, s);
     };
-    SearchStarts<double, 64> m1, d1, m2, d2;
+    // and given out in order, without the bisection (FineSamples::Between)
+    double last_x = -1e9;
+    bool in_order = true;
+    auto taken = [&](const S& s) { in_order = in_order && s.x > last_x, last_x = s.x, ++given; };
+    auto between = fine.between(b, taken);
+    SearchStarts<double, 64> m1, d1, m2, d2, m3, d3;
     branch_starts<6>(c.data() + K * b, K, true, two_pi, tau, outside, b, solved, m1, d1, turns.data() + K * b);
     branch_starts<6>(c.data() + K * b, K, true, two_pi, tau, outside, b, looked_up, m2, d2, turns.data() + K * b);
-    same_starts = same_starts && m1.n == m2.n && d1.n == d2.n;
-    for (int i = 0; same_starts && i < m1.n; ++i) same_starts = m1.s[i].x == m2.s[i].x && m1.s[i].f == m2.s[i].f;
-    for (int i = 0; same_starts && i < d1.n; ++i) same_starts = d1.s[i].x == d2.s[i].x && d1.s[i].f == d2.s[i].f;
+    branch_starts_between<6>(c.data() + K * b, K, true, two_pi, outside, b, between, m3, d3);
+    for (const auto* mx : {&m2, &m3}) {
+      same_starts = same_starts && m1.n == mx->n;
+      for (int i = 0; same_starts && i < m1.n; ++i) same_starts = m1.s[i].x == mx->s[i].x && m1.s[i].f == mx->s[i].f;
+    }
+    for (const auto* dx : {&d2, &d3}) {
+      same_starts = same_starts && d1.n == dx->n;
+      for (int i = 0; same_starts && i < d1.n; ++i) same_starts = d1.s[i].x == dx->s[i].x && d1.s[i].f == dx->s[i].f;
+    }
+    same_starts = same_starts && in_order;
   }
-  CHECK(direct > 20 && found == direct && missed == 0 && fine.n == direct && asked == direct && levels <= 6 &&
-            same_starts,
-        "fine samples: %d solved alone, %d found (%d missed) of %d in %d levels, same starts %d", direct, found,
-        missed, fine.n, levels, int(same_starts));
+  CHECK(direct > 20 && found == direct && missed == 0 && fine.n == direct && given == direct && asked == direct &&
+            levels <= 6 && fine.complete && same_starts,
+        "fine samples: %d solved alone, %d found (%d missed), %d given out, of %d in %d levels, same starts %d",
+        direct, found, missed, given, fine.n, levels, int(same_starts));
+  FineSamples<double, 1, M, 32> little;  // room for less than the sweep needs: not complete
+  little.fill<K>(c, turns, true, two_pi, tau, 6, solve);
+  CHECK(little.n == 32 && !little.complete, "fine samples with room for 32: %d, complete %d", little.n,
+        int(little.complete));
 }
 
 // A pose a half-turn away has no rotation axis in R_0T R^T - (R_0T R^T)^T: its error is pi,

@@ -152,55 +152,72 @@ template <typename T, int C> struct SearchStarts {
 };
 
 /// Every search start of branch b along a sweep: coarse[0..K-1] at increasing x (cyclic:
-/// x + period follows the last), each interval subdivided (subdivide, into `depth`
-/// levels), each sample tested against its neighbours in the refined order
-/// (search_start); minima into `minima`, dips into `dips`. eval as subdivide's. turns, if
-/// given: turns[k] = largest_turn from coarse[k] to coarse[(k + 1) % K] where both are rows
-/// (a sweep computes them for every branch at once, largest_turn_lanes).
-template <int depth, typename T, int N, class Eval, class Minima, class Dips>
-void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T period, T tau, T outside, int b,
-                   Eval& eval, Minima& minima, Dips& dips, const T* turns = nullptr) {
-  const auto turn = [&](int k) { return turns ? turns[k] : std::numeric_limits<T>::quiet_NaN(); };
+/// x + period follows the last), the samples between neighbours from between(k, a, z, out)
+/// (interval k from coarse[k] to the next, K - 1 the cyclic one from the last round to the
+/// first, asked for first: those between a and z in order into out, room for 2^depth - 1,
+/// their count returned), each sample tested against its neighbours in the refined order
+/// (search_start); minima into `minima`, dips into `dips`.
+template <int depth, typename T, int N, class Between, class Minima, class Dips>
+void branch_starts_between(const BranchSample<T, N>* coarse, int K, bool cyclic, T period, T outside, int b,
+                           Between& between, Minima& minima, Dips& dips) {
   using S = BranchSample<T, N>;
-  std::array<S, (1 << depth) - 1> fine, wrap_fine;
-  S before{}, here{};  // (copied before they are tested)
+  // Two buffers for the intervals' samples, taken in turn: the last of one interval may
+  // still be `before` while the next is filled. The samples are referred to, not copied.
+  std::array<std::array<S, (1 << depth) - 1>, 2> fine;
+  std::array<S, (1 << depth) - 1> wrap_fine, wrap_after;
+  S last, first_after;
+  const S *before = nullptr, *here = nullptr;
   int seen = 0;
   const auto consider = [&](const S* after) {  // here, between before and after
     SearchStart<T> start;
-    if (search_start<T, N>(seen > 1 ? &before : nullptr, here, after, b, outside, start))
+    if (search_start<T, N>(seen > 1 ? before : nullptr, *here, after, b, outside, start))
       (start.f < outside ? minima : dips).add(start);
   };
   const auto next = [&](const S& s) {  // s follows here
     if (seen > 1 || (seen == 1 && !cyclic)) consider(&s);  // (cyclic: here precedes coarse[0])
-    before = here, here = s, ++seen;
+    before = here, here = &s, ++seen;
   };
   int n_wrap = 0;
   if (cyclic) {  // the interval from the last sample round to the first, which precedes it
-    S last = coarse[K - 1], first = coarse[0];
+    last = coarse[K - 1];
     last.x -= period;
-    n_wrap = subdivide<T, N>(last, first, tau, depth, eval, wrap_fine.data(), turn(K - 1));
-    here = n_wrap > 0 ? wrap_fine[n_wrap - 1] : last;
+    n_wrap = between(K - 1, last, coarse[0], wrap_fine.data());
+    here = n_wrap > 0 ? &wrap_fine[n_wrap - 1] : &last;
     seen = 1;
   }
   for (int k = 0; k < K; ++k) {
     next(coarse[k]);
     if (k + 1 < K) {
-      const int n_fine = subdivide<T, N>(coarse[k], coarse[k + 1], tau, depth, eval, fine.data(), turn(k));
-      for (int i = 0; i < n_fine; ++i) next(fine[i]);
+      S* buf = fine[k & 1].data();
+      const int n_fine = between(k, coarse[k], coarse[k + 1], buf);
+      for (int i = 0; i < n_fine; ++i) next(buf[i]);
     }
   }
   if (cyclic) {
     for (int i = 0; i < n_wrap; ++i) {
-      S s = wrap_fine[i];
-      s.x += period;
-      next(s);
+      wrap_after[i] = wrap_fine[i];
+      wrap_after[i].x += period;
+      next(wrap_after[i]);
     }
-    S first = coarse[0];
-    first.x += period;
-    next(first);
+    first_after = coarse[0];
+    first_after.x += period;
+    next(first_after);
   } else {
     consider(nullptr);  // the last sample, an end of the range
   }
+}
+
+/// branch_starts_between with each interval subdivided (subdivide, into `depth` levels;
+/// eval as subdivide's). turns, if given: turns[k] = largest_turn from coarse[k] to
+/// coarse[(k + 1) % K] where both are rows (a sweep computes them for every branch at once,
+/// largest_turn_lanes).
+template <int depth, typename T, int N, class Eval, class Minima, class Dips>
+void branch_starts(const BranchSample<T, N>* coarse, int K, bool cyclic, T period, T tau, T outside, int b,
+                   Eval& eval, Minima& minima, Dips& dips, const T* turns = nullptr) {
+  const auto between = [&](int k, const BranchSample<T, N>& a, const BranchSample<T, N>& z, BranchSample<T, N>* out) {
+    return subdivide<T, N>(a, z, tau, depth, eval, out, turns ? turns[k] : std::numeric_limits<T>::quiet_NaN());
+  };
+  branch_starts_between<depth>(coarse, K, cyclic, period, outside, b, between, minima, dips);
 }
 
 /// Each of M branches' turns from coarse sample k to the next, turns[K b + k] (c and cyclic
@@ -224,6 +241,27 @@ template <typename T, int N, int M, int Cap> struct FineSamples {
   std::array<std::array<short, Cap>, M> of;  // each branch's, in s
   std::array<int, M> n_of{};
   int n = 0;
+  bool complete = true;  // false: the room ran out before the last level's splits
+
+  /// branch_starts_between's `between` for branch b from these samples (complete: the
+  /// same samples in the same order as subdivide would take), each handed to taken(s) as
+  /// it is given out, in that order.
+  template <class Taken> struct Between {
+    const FineSamples& f;
+    Taken& taken;
+    std::array<const BranchSample<T, N>*, Cap> sorted;  // branch b's, by x
+    int n_sorted, next = 0;
+    Between(const FineSamples& fine, int b, Taken& t) : f(fine), taken(t), n_sorted(fine.n_of[b]) {
+      for (int i = 0; i < n_sorted; ++i) sorted[i] = &f.s[f.of[b][i]];
+      std::sort(sorted.begin(), sorted.begin() + n_sorted, [](auto u, auto v) { return u->x < v->x; });
+    }
+    int operator()(int, const BranchSample<T, N>&, const BranchSample<T, N>& z, BranchSample<T, N>* out) {
+      int m = 0;  // (intervals come in increasing x, the cyclic one first: one pass)
+      for (; next < n_sorted && sorted[next]->x < z.x; ++next) taken(out[m++] = *sorted[next]);
+      return m;
+    }
+  };
+  template <class Taken> Between<Taken> between(int b, Taken& taken) const { return Between<Taken>(*this, b, taken); }
 
   /// Branch b's sample at x, or null.
   const BranchSample<T, N>* find(int b, T x) const {
@@ -258,7 +296,7 @@ template <typename T, int N, int M, int Cap> struct FineSamples {
         part[n_part++] = {b, K * b + K - 1, &wrap_last[b], &c[K * b]};
       }
     }
-    for (int level = 0; level < depth && n < Cap; ++level) {
+    for (int level = 0; level < depth; ++level) {
       int n_split = 0;
       for (int i = 0; i < n_part; ++i) {
         const Part& q = part[i];
@@ -266,6 +304,7 @@ template <typename T, int N, int M, int Cap> struct FineSamples {
         if (q.a->row != q.z->row || turn > tau) split[n_split++] = q;
       }
       const int m = std::min(n_split, Cap - n);
+      complete = complete && m == n_split;
       if (m == 0) break;
       for (int i = 0; i < m; ++i) b_of[i] = split[i].b, x_of[i] = T(0.5) * (split[i].a->x + split[i].z->x);
       solve(m, b_of.data(), x_of.data(), s.data() + n);

@@ -484,8 +484,21 @@ template <typename Solver, typename T> class SewSearch {
     };
     for (int b = 0; b < M; ++b) {
       eval_b = b;
-      branch_starts<sweep_depth>(c.data() + K * b, K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval, minima,
-                                 dips, turns.data() + K * b);
+      if (fine.complete) {  // every sample at hand: in order, without the bisection's tests
+        auto taken = [&](const Sample& s) {
+          if (s.f < outside && s.f < out.distance) {  // (as take offers it)
+            Q7 shifted;
+            value(s.q, &shifted);
+            out = {shifted, b, s.f, s.x};
+          }
+        };
+        auto between = fine.between(b, taken);
+        branch_starts_between<sweep_depth>(c.data() + K * b, K, cyclic, T(2) * pi<T>(), outside, b, between, minima,
+                                           dips);
+      } else {
+        branch_starts<sweep_depth>(c.data() + K * b, K, cyclic, T(2) * pi<T>(), T(sweep_turn), outside, b, eval,
+                                   minima, dips, turns.data() + K * b);
+      }
     }
     minima.keep_best(candidates);
     std::array<SearchStart<T>, 129> starts;

@@ -465,8 +465,16 @@ template <typename T> class SRSSolver {
     };
     for (int b = 0; b < 8; ++b) {
       eval_b = b;
-      branch_starts<sweep_depth>(c.data() + K * b, K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips,
-                                 turns.data() + K * b);
+      if (fine.complete) {  // every sample at hand: in order, without the bisection's tests
+        auto taken = [&](const Sample& s) {
+          if (s.f < outside && s.f < out.distance) offer(s.q, !s.row, b, s.x);  // (as offer takes it)
+        };
+        auto between = fine.between(b, taken);
+        branch_starts_between<sweep_depth>(c.data() + K * b, K, true, two_pi, outside, b, between, minima, dips);
+      } else {
+        branch_starts<sweep_depth>(c.data() + K * b, K, true, two_pi, T(sweep_turn), outside, b, eval, minima, dips,
+                                   turns.data() + K * b);
+      }
     }
     minima.keep_best(candidates);
     std::array<SearchStart<T>, 129> starts;
