@@ -404,13 +404,36 @@ template <typename T> class SRSSolver {
         for (int j = 0; j < 7; ++j)
           q[j] = SIMD::load(qs[b][j].data() + k0), q_next[j] = SIMD::load(qs[b][j].data() + k0 + 1);
         alignas(64) std::array<T, W> f, turn;
-        value_lanes(q.data(), SIMD::load(ls[b].data() + k0)).store(f.data());
+        const SIMD ls_k = SIMD::load(ls[b].data() + k0);
+        value_lanes(q.data(), ls_k).store(f.data());
         largest_turn_lanes<T, 7>(q.data(), q_next.data()).store(turn.data());
+        SIMD row = lanes::less_equal(lanes::abs(ls_k), SIMD::all(T(0)));  // exact and finite
+        for (int j = 0; j < 7; ++j) row = row & lanes::less(lanes::abs(q[j]), SIMD::all(inf));
+        const unsigned rows = lanes::mask_bits(row);
+        // Each lane's psi and joints, a sample's first 8 numbers, by transposes in registers
+        // (from qs, 7 strided loads a sample, most missing the first-level cache).
+        alignas(64) std::array<std::array<T, 8>, W> sample_of;
+        const std::array<SIMD, 8> column{SIMD::load(psis.data() + k0), q[0], q[1], q[2], q[3], q[4], q[5], q[6]};
+        if constexpr (8 % W == 0) {
+          for (int c0 = 0; c0 < 8; c0 += W) {
+            Eigen::internal::PacketBlock<Pkt, W> block;
+            for (int i = 0; i < W; ++i) block.packet[i] = column[c0 + i].v;
+            Eigen::internal::ptranspose(block);
+            for (int l = 0; l < W; ++l) Eigen::internal::pstoreu(sample_of[l].data() + c0, block.packet[l]);
+          }
+        } else {
+          for (int i = 0; i < 8; ++i) {
+            alignas(64) std::array<T, W> lane;
+            column[i].store(lane.data());
+            for (int l = 0; l < W; ++l) sample_of[l][i] = lane[l];
+          }
+        }
         for (int l = 0; l < W && k0 + l < K; ++l) {
           Sample& s = c[K * b + k0 + l];
-          s.x = psis[k0 + l], s.f = f[l];
-          for (int j = 0; j < 7; ++j) s.q[j] = qs[b][j][k0 + l];
-          s.row = std::abs(ls[b][k0 + l]) <= T(0) && s.q.allFinite();
+          s.x = sample_of[l][0], s.f = f[l];
+          std::copy(sample_of[l].begin() + 1, sample_of[l].end(), s.q.data());  // (an Eigen copy went
+                                                                                 // through the stack)
+          s.row = (rows >> l) & 1u;
           turns[K * b + k0 + l] = turn[l];
         }
       }
