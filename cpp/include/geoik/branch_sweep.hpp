@@ -234,8 +234,9 @@ void sweep_turns(const std::array<BranchSample<T, N>, M * K>& c, bool cyclic, st
 
 /// Every fine sample branch_starts' subdivide will take on M branches' sweeps, found breadth
 /// first (the same intervals split at the same midpoints), so that a level's are solved
-/// together: on SIMD lanes, or every branch at a midpoint in one stack solve. branch_starts
-/// then asks for them in its own order (find); one the room did not hold it solves alone.
+/// together: on SIMD lanes, or every branch at a midpoint in one stack solve. Where all are
+/// held (complete), branch_starts_between takes them in order (between); else branch_starts
+/// asks for them in its own (find), and solves one the room did not hold alone.
 template <typename T, int N, int M, int Cap> struct FineSamples {
   std::array<BranchSample<T, N>, Cap> s;
   std::array<std::array<short, Cap>, M> of;  // each branch's, in s
