@@ -546,17 +546,18 @@ template <typename T> void test_closest_lanes() {
     pc[j_moved] = pc[j_moved] + Pk::all(dq);
     alignas(64) std::array<T, W> with_edge, g, g_moved;
     Pk edge, edge_moved;
-    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, JointMetric::l2, w, outside, &edge).store(with_edge.data());
-    limited_distance_lanes<T, 7>(pc.data(), seed, lower, upper, JointMetric::l2, w, outside, &edge_moved);
-    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, JointMetric::l2, w, outside).store(dist.data());
+    const JointMetric l2 = JointMetric::l2;
+    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, l2, w, outside, &edge).store(with_edge.data());
+    limited_distance_lanes<T, 7>(pc.data(), seed, lower, upper, l2, w, outside, &edge_moved);
+    limited_distance_lanes<T, 7>(pa.data(), seed, lower, upper, l2, w, outside).store(dist.data());
     edge.store(g.data()), edge_moved.store(g_moved.data());
     for (int l = 0; l < W; ++l) {
       if (!a[l].allFinite()) continue;
       ++edges;
       const bool fits = with_edge[l] < outside;
+      const T lipschitz = std::abs(dq) * T(1.0001) + T(64) * std::numeric_limits<T>::epsilon();
       edges_right += with_edge[l] == dist[l] && (g[l] < T(0)) == fits && g[l] != T(0) &&
-                     g[l] == limit_edge<T, 7>(a[l], lower, upper, fits) &&
-                     std::abs(g_moved[l] - g[l]) <= std::abs(dq) * T(1.0001) + T(64) * std::numeric_limits<T>::epsilon();
+                     g[l] == limit_edge<T, 7>(a[l], lower, upper, fits) && std::abs(g_moved[l] - g[l]) <= lipschitz;
     }
   }
   CHECK(same == total, "lanes against scalar: %d of %d values the same", same, total);
@@ -675,8 +676,8 @@ void test_branch_sweep() {
 
 // FineSamples: breadth first, every sample subdivide takes on each branch of a cyclic sweep
 // and no other, a level's asked for together; branch_starts reading them, or taking them in
-// order without the bisection (Between), finds what it finds solving each sample itself. Branch 0 turns fast (q = 3 sin x), branch 1 has a row on
-// [1, 4] only (two folds).
+// order without the bisection (Between), finds what it finds solving each sample itself.
+// Branch 0 turns fast (q = 3 sin x), branch 1 has a row on [1, 4] only (two folds).
 void test_fine_samples() {
   using Vec1d = VecN<double, 1>;
   using S = BranchSample<double, 1>;
