@@ -447,17 +447,25 @@ template <typename T> class SRSSolver {
     // a sample a lane (about 33 a closest on the iiwa 14, one at a time a sixth of its time).
     // A lane's row is the bits of its branch alone, so the search starts below read them as
     // if each had been solved there (and offer them there, in their order).
+    // Branch b[l] at psi x[l] in lane l (each lane the bits of its branch solved alone): the
+    // fine samples' and the searches' solves.
+    const auto branch_lanes = [&](const T* x, const int* b, lanes::SolutionsOut<T, Pkt, 1, 7>& o) {
+      alignas(64) std::array<T, W> br;
+      for (int l = 0; l < W; ++l) br[l] = T(b[l]);
+      std::array<lanes::CS<T, Pkt>, 1> cs;
+      lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(x)}, cs);
+      solve_branch_lanes(X, cs[0], SIMD::load(br.data()), o);
+    };
     FineSamples<T, 7, 8, 256> fine;
     {
       const auto solve_level = [&](int n, const int* b, const T* x, Sample* f) {
         for (int i0 = 0; i0 < n; i0 += W) {
           const int m_i = std::min(W, n - i0);
-          alignas(64) std::array<T, W> xs, bs, fs, ls_l;
-          for (int l = 0; l < W; ++l) xs[l] = x[i0 + std::min(l, m_i - 1)], bs[l] = T(b[i0 + std::min(l, m_i - 1)]);
-          std::array<lanes::CS<T, Pkt>, 1> cs;
-          lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(xs.data())}, cs);
+          alignas(64) std::array<T, W> xs, fs, ls_l;
+          std::array<int, W> bs;
+          for (int l = 0; l < W; ++l) xs[l] = x[i0 + std::min(l, m_i - 1)], bs[l] = b[i0 + std::min(l, m_i - 1)];
           lanes::SolutionsOut<T, Pkt, 1, 7> o;
-          solve_branch_lanes(X, cs[0], SIMD::load(bs.data()), o);
+          branch_lanes(xs.data(), bs.data(), o);
           value_lanes(o.q[0], o.ls[0]).store(fs.data());
           o.ls[0].store(ls_l.data());
           alignas(64) std::array<std::array<T, W>, 7> q;
@@ -543,12 +551,8 @@ template <typename T> class SRSSolver {
     // search's least is offered after them all, in the starts' order (so that of two
     // equally near the first stays, whichever lane ended first).
     const auto eval_lanes = [&](const T* x, const int* b, const bool*, T* fx, T* gx) {
-      alignas(64) std::array<T, W> br;
-      for (int l = 0; l < W; ++l) br[l] = T(b[l]);
-      std::array<lanes::CS<T, Pkt>, 1> cs;
-      lanes::sincos_lanes<T, Pkt, 1>({SIMD::load(x)}, cs);
       lanes::SolutionsOut<T, Pkt, 1, 7> o;
-      solve_branch_lanes(X, cs[0], SIMD::load(br.data()), o);
+      branch_lanes(x, b, o);
       SIMD g;
       value_lanes(o.q[0], o.ls[0], &g).store(fx);
       g.store(gx);
